@@ -1,0 +1,35 @@
+"""rotkin: the helper package of the rotation-kinematics notebooks.
+
+Small on purpose: what more than one notebook or exercise needs, nothing else.
+
+* rotation: :func:`skew`, :func:`vee`, :func:`rotation_matrix`, :func:`angular_velocity`
+* motion: :func:`cross`, :func:`angular_acceleration`, :func:`absolute_velocity`,
+  :func:`absolute_acceleration`, :func:`acceleration_terms`
+
+Every function takes numpy input (float arrays, batches broadcast) or sympy input (exact
+results) and refuses bad input with a ``ValueError`` or ``TypeError`` naming the argument.
+"""
+
+from .motion import (
+    TERM_NAMES,
+    absolute_acceleration,
+    absolute_velocity,
+    acceleration_terms,
+    angular_acceleration,
+    cross,
+)
+from .rotation import angular_velocity, rotation_matrix, skew, vee
+
+__all__ = [
+    "skew",
+    "vee",
+    "rotation_matrix",
+    "angular_velocity",
+    "cross",
+    "angular_acceleration",
+    "absolute_velocity",
+    "absolute_acceleration",
+    "acceleration_terms",
+    "TERM_NAMES",
+]
+__version__ = "0.1.0"

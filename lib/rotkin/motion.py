@@ -1,0 +1,164 @@
+"""Motion seen from moving axes: angular acceleration, absolute velocity and acceleration.
+
+Sections 4 and 5 of the note and its formula sheet (notebooks 03 to 05).
+
+Every vector is given by its components on the **moving frame's axes at the instant
+considered**, the note's convention: at that instant the moving axes i, j, k coincide with the
+fixed ones, so the components are also those of the fixed frame at that instant. ``omega`` and
+``alpha`` are the moving frame's own angular velocity and acceleration; ``r`` is the point's
+position relative to the frame's origin B (the note's r_A/B); ``v_rel`` and ``a_rel`` are its
+velocity and acceleration as seen on the moving axes. SI units throughout (m, s, rad).
+
+Numeric arguments are float arrays of shape ``(..., 3)`` whose batch dimensions broadcast
+(1000 points and one omega, say); symbolic arguments give exact 3x1 sympy Matrices.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import sympy as sp
+
+from ._inputs import is_symbolic, numeric_vectors, symbolic_vector
+
+__all__ = [
+    "cross",
+    "angular_acceleration",
+    "absolute_velocity",
+    "absolute_acceleration",
+    "acceleration_terms",
+    "TERM_NAMES",
+]
+
+#: The five acceleration terms, in the order of the note's formula sheet.
+TERM_NAMES = ("origin", "relative", "euler", "coriolis", "centripetal")
+
+
+def _vectors(func: str, **vectors):
+    """Check the named vectors; ``None`` means the zero vector. Returns (symbolic?, list)."""
+    if is_symbolic(func, **vectors):
+        zero = sp.zeros(3, 1)
+        return True, [
+            zero if value is None else symbolic_vector(func, name, value)
+            for name, value in vectors.items()
+        ]
+    given = {name: value for name, value in vectors.items() if value is not None}
+    arrays, _ = numeric_vectors(func, **given)
+    checked = dict(zip(given, arrays, strict=True))
+    return False, [checked.get(name, np.zeros(3)) for name in vectors]
+
+
+def _cross(a, b):
+    if isinstance(a, sp.MatrixBase):
+        return a.cross(b)
+    # component by component: a third faster than np.cross on large batches
+    ax, ay, az = a[..., 0], a[..., 1], a[..., 2]
+    bx, by, bz = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack([ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx], axis=-1)
+
+
+def cross(a, b):
+    """The cross product a x b of two 3-vectors (or broadcasting batches of them).
+
+    >>> cross([1, 0, 0], [0, 1, 0])
+    array([0., 0., 1.])
+    """
+    symbolic, (a, b) = _vectors("cross", a=a, b=b)
+    return _cross(a, b)
+
+
+def angular_acceleration(Omega, Omega_dot, omega_rel, omega_rel_dot):
+    """Angular acceleration of a body turning relative to a turning frame (note, section 4).
+
+        alpha = Omega_dot + omega_rel_dot + Omega x omega_rel
+
+    ``Omega`` and ``Omega_dot`` are the frame's angular velocity and its rate; ``omega_rel``
+    is the body's angular velocity relative to the frame and ``omega_rel_dot`` the rate of
+    its components **on the moving axes** (the derivative seen from the frame). All on the
+    moving axes at the instant considered, rad/s and rad/s^2.
+
+    >>> angular_acceleration([0, 0, 1], [0, 0, 0], [2, 0, 0], [0, 0, 0])
+    array([0., 2., 0.])
+    """
+    _, (W, W_dot, w, w_dot) = _vectors(
+        "angular_acceleration",
+        Omega=Omega,
+        Omega_dot=Omega_dot,
+        omega_rel=omega_rel,
+        omega_rel_dot=omega_rel_dot,
+    )
+    return W_dot + w_dot + _cross(W, w)
+
+
+def absolute_velocity(r, v_rel, omega, v_origin=None):
+    """Absolute velocity of a point seen from moving axes (the note's formula sheet).
+
+        v = v_B + v_rel + omega x r
+
+    ``r`` (m) is the point's position from the frame's origin B, ``v_rel`` (m/s) its velocity
+    seen on the moving axes, ``omega`` (rad/s) the frame's angular velocity, ``v_origin``
+    (m/s, default zero) the velocity v_B of the origin. Components on the moving axes at the
+    instant considered.
+
+    >>> absolute_velocity([1, 0, 0], [0, 0, 0], [0, 0, 2])
+    array([0., 2., 0.])
+    """
+    _, (r, v_rel, omega, v_B) = _vectors(
+        "absolute_velocity", r=r, v_rel=v_rel, omega=omega, v_origin=v_origin
+    )
+    return v_B + v_rel + _cross(omega, r)
+
+
+def _terms(func, r, v_rel, a_rel, omega, alpha, a_origin):
+    """The five terms, checked under the caller's name; (symbolic?, tuple of vectors)."""
+    symbolic, (r, v_rel, a_rel, omega, alpha, a_B) = _vectors(
+        func, r=r, v_rel=v_rel, a_rel=a_rel, omega=omega, alpha=alpha, a_origin=a_origin
+    )
+    w_x_r = _cross(omega, r)
+    return symbolic, (
+        a_B,
+        a_rel,
+        _cross(alpha, r),
+        2 * _cross(omega, v_rel),
+        _cross(omega, w_x_r),
+    )
+
+
+def acceleration_terms(r, v_rel, a_rel, omega, alpha=None, a_origin=None):
+    """The five terms of the absolute acceleration, by name, in the formula sheet's order.
+
+    Returns a dict ``{"origin": a_B, "relative": a_rel, "euler": alpha x r,
+    "coriolis": 2 omega x v_rel, "centripetal": omega x (omega x r)}`` whose values add up
+    to :func:`absolute_acceleration`. Arguments as there; numeric terms all come out with
+    the common broadcast shape.
+
+    >>> terms = acceleration_terms([1, 0, 0], [0, 1, 0], [0, 0, 0], [0, 0, 1])
+    >>> {name: term.tolist() for name, term in terms.items()}  # doctest: +NORMALIZE_WHITESPACE
+    {'origin': [0.0, 0.0, 0.0], 'relative': [0.0, 0.0, 0.0], 'euler': [0.0, 0.0, 0.0],
+     'coriolis': [-2.0, 0.0, 0.0], 'centripetal': [-1.0, 0.0, 0.0]}
+    """
+    symbolic, values = _terms("acceleration_terms", r, v_rel, a_rel, omega, alpha, a_origin)
+    if not symbolic:
+        shape = np.broadcast_shapes(*(v.shape for v in values))
+        values = tuple(np.broadcast_to(v, shape).copy() for v in values)
+    return dict(zip(TERM_NAMES, values, strict=True))
+
+
+def absolute_acceleration(r, v_rel, a_rel, omega, alpha=None, a_origin=None):
+    """Absolute acceleration of a point seen from moving axes (the note's formula sheet).
+
+        a = a_B + a_rel + alpha x r + 2 omega x v_rel + omega x (omega x r)
+
+    ``r`` (m), ``v_rel`` (m/s) and ``a_rel`` (m/s^2): the point's position from the origin
+    B, and its velocity and acceleration seen on the moving axes; ``omega`` (rad/s) and
+    ``alpha`` (rad/s^2, default zero): the frame's angular velocity and acceleration;
+    ``a_origin`` (m/s^2, default zero): the acceleration a_B of the origin. Components on
+    the moving axes at the instant considered. :func:`acceleration_terms` gives the terms.
+
+    >>> absolute_acceleration([1, 0, 0], [0, 0, 0], [0, 0, 0], [0, 0, 3])
+    array([-9.,  0.,  0.])
+    """
+    _, (a_B, a_rel, euler, coriolis, centripetal) = _terms(
+        "absolute_acceleration", r, v_rel, a_rel, omega, alpha, a_origin
+    )
+    # summed in the formula sheet's order, as the note's BASIC program does
+    return a_B + a_rel + euler + coriolis + centripetal

@@ -1,0 +1,51 @@
+"""What the notebook tests and the regeneration script share: where the notebooks are, and
+how to execute one exactly as the stored outputs were made."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import nbformat
+
+ROOT = Path(__file__).resolve().parent.parent
+NOTEBOOKS = ROOT / "notebooks"
+
+#: the environment every notebook kernel runs with, in the tests and when regenerating
+KERNEL_ENV = {"PYTHONHASHSEED": "0", "MPLBACKEND": "module://matplotlib_inline.backend_inline"}
+
+
+def notebook_paths() -> list[Path]:
+    """Every notebook of the set, in order (solutions included, checkpoints excluded)."""
+    return sorted(p for p in NOTEBOOKS.rglob("*.ipynb") if ".ipynb_checkpoints" not in p.parts)
+
+
+def execute(path: Path, timeout: int = 600) -> nbformat.NotebookNode:
+    """Run a notebook top to bottom in a fresh python3 kernel and return it with outputs.
+
+    No timing metadata is recorded, so running twice gives the same bytes.
+    """
+    from nbclient import NotebookClient
+
+    nb = nbformat.read(path, as_version=4)
+    for name, value in KERNEL_ENV.items():
+        os.environ[name] = value
+    client = NotebookClient(
+        nb,
+        timeout=timeout,
+        kernel_name="python3",
+        record_timing=False,
+        resources={"metadata": {"path": str(path.parent)}},
+    )
+    client.execute()
+    nb.metadata["kernelspec"] = {
+        "display_name": "Python 3 (ipykernel)",
+        "language": "python",
+        "name": "python3",
+    }
+    return nb
+
+
+def to_text(nb: nbformat.NotebookNode) -> str:
+    """The notebook as the bytes it is stored with (nbformat's own layout, final newline)."""
+    return nbformat.writes(nb) + "\n"

@@ -1,0 +1,102 @@
+"""Stored notebook outputs are what nbval compares against, so they must be honest and
+deterministic. These tests fail when a notebook would pass nbval vacuously or hides a problem.
+"""
+
+from __future__ import annotations
+
+import re
+import subprocess
+
+import nbformat
+import pytest
+from notebook_tools import ROOT, notebook_paths
+
+NOTEBOOKS = notebook_paths()
+IDS = [str(p.relative_to(ROOT / "notebooks")) for p in NOTEBOOKS]
+
+FORBIDDEN_IN_OUTPUT = {
+    "a memory address": re.compile(r"\b0x[0-9a-fA-F]{6,}\b"),
+    "a kernel temp path": re.compile(r"/tmp/ipykernel_\d+"),
+    "an absolute path": re.compile(r"(?:^|[\s'\"(=])/(?:[\w.-]+/){2,}[\w.-]+"),
+    "a timing": re.compile(r"(CPU times|Wall time):"),
+    "a printed set": re.compile(r"^\{[^:{}]*\}$", re.MULTILINE),
+}
+
+
+def code_cells(nb):
+    return [c for c in nb.cells if c.cell_type == "code" and c.source.strip()]
+
+
+def output_text(output) -> str:
+    parts = [output.get("text", "")]
+    parts += [v for k, v in output.get("data", {}).items() if k.startswith("text/")]
+    return "".join("".join(p) if isinstance(p, list) else str(p) for p in parts)
+
+
+@pytest.fixture(params=NOTEBOOKS, ids=IDS)
+def nb(request):
+    return nbformat.read(request.param, as_version=4)
+
+
+def test_there_are_notebooks():
+    assert (ROOT / "notebooks" / "00_start_here.ipynb") in NOTEBOOKS
+
+
+def test_kernel_is_python3(nb):
+    assert nb.metadata.get("kernelspec", {}).get("name") == "python3"
+
+
+def test_opens_with_a_title(nb):
+    first = nb.cells[0]
+    assert first.cell_type == "markdown" and first.source.lstrip().startswith("# ")
+
+
+def test_run_top_to_bottom(nb):
+    counts = [c.execution_count for c in code_cells(nb)]
+    assert counts, "a notebook without code cells would pass nbval vacuously"
+    assert counts == list(range(1, len(counts) + 1)), f"execution counts {counts}"
+
+
+def test_has_outputs_to_compare(nb):
+    assert any(c.outputs for c in code_cells(nb)), "no stored output: nbval would compare nothing"
+
+
+def test_no_stored_errors(nb):
+    for i, cell in enumerate(code_cells(nb)):
+        for out in cell.outputs:
+            assert out.output_type != "error", f"code cell {i}: stored {out.get('ename')}"
+            if out.output_type == "stream":
+                assert out.name != "stderr", f"code cell {i}: stored stderr {out.text[:200]!r}"
+
+
+def test_no_timing_metadata(nb):
+    for i, cell in enumerate(code_cells(nb)):
+        assert "execution" not in cell.metadata, f"code cell {i}: timing metadata stored"
+
+
+def test_outputs_are_deterministic_text(nb):
+    for i, cell in enumerate(code_cells(nb)):
+        for out in cell.outputs:
+            text = output_text(out)
+            for what, pattern in FORBIDDEN_IN_OUTPUT.items():
+                assert not pattern.search(text), f"code cell {i}: output holds {what}"
+
+
+def test_plot_cells_end_with_show(nb):
+    """A figure is stored as PNG and the cell ends in plt.show(), not a bare `;` or call."""
+    for i, cell in enumerate(code_cells(nb)):
+        src = cell.source.rstrip()
+        draws = re.search(r"\bplt\.(subplots|figure)\(|\.plot\(|\.quiver\(", src)
+        if not draws:
+            continue
+        assert src.endswith("plt.show()"), f"code cell {i} draws but does not end in plt.show()"
+        kinds = {k for out in cell.outputs for k in out.get("data", {})}
+        assert "image/png" in kinds, f"code cell {i}: no PNG figure stored"
+
+
+def test_no_tracked_checkpoints():
+    tracked = subprocess.run(
+        ["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=False
+    ).stdout.splitlines()
+    generated = [p for p in tracked if re.search(r"(^|/)(\.ipynb_checkpoints|__pycache__)/", p)]
+    assert not generated
