@@ -1,0 +1,94 @@
+"""rotkin.figures: what draw_frame draws, and every bad input it refuses."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import sympy as sp
+from matplotlib.figure import Figure
+from rotkin import figures, rotation_matrix
+
+
+def axes3d():
+    return Figure().add_subplot(projection="3d")
+
+
+def tips(ax):
+    return {t.get_text(): np.array(t.get_position_3d(), dtype=float) for t in ax.texts}
+
+
+R = rotation_matrix([1.0, 2.0, 2.0], 0.7)
+E = np.array([1.0, 2.0, 2.0]) / 3.0
+
+
+def test_draws_fixed_rotated_and_axis_where_they_belong():
+    ax = figures.draw_frame(axes3d(), R, axis=[1, 2, 2])
+    where = tips(ax)
+    assert list(where) == ["x", "y", "z", "i", "j", "k", "ê"]
+    for n, name in enumerate("xyz"):
+        np.testing.assert_allclose(where[name], 1.1 * np.eye(3)[n], atol=1e-12)
+    for n, name in enumerate("ijk"):
+        np.testing.assert_allclose(where[name], 1.1 * R[:, n], atol=1e-12)
+    np.testing.assert_allclose(where["ê"], 1.3 * E, atol=1e-12)
+    # the axis line passes through the origin along ê
+    (axis_line,) = [ln for ln in ax.lines if ln.get_label() == "rotation axis ê"]
+    xs, ys, zs = axis_line.get_data_3d()
+    np.testing.assert_allclose(np.array([xs[1], ys[1], zs[1]]), 1.25 * E, atol=1e-12)
+    np.testing.assert_allclose(np.array([xs[0], ys[0], zs[0]]), -1.25 * E, atol=1e-12)
+
+
+def test_equal_aspect_labels_and_legend():
+    ax = figures.draw_frame(axes3d(), R, axis=E)
+    assert ax.get_xlim() == ax.get_ylim() == ax.get_zlim()
+    np.testing.assert_allclose(ax.get_box_aspect(), ax.get_box_aspect()[0])
+    for label in (ax.get_xlabel(), ax.get_ylabel(), ax.get_zlabel()):
+        assert "fixed" in label
+    legend = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert legend == [
+        "fixed x, y, z",
+        "rotated i = R[:, 0]",
+        "rotated j = R[:, 1]",
+        "rotated k = R[:, 2]",
+        "rotation axis ê",
+    ]
+
+
+def test_second_frame_without_fixed_axes_and_axis():
+    ax = figures.draw_frame(axes3d(), np.eye(3))
+    ax = figures.draw_frame(ax, R, labels=("i'", "j'", "k'"), show_fixed=False)
+    assert [t.get_text() for t in ax.texts] == ["x", "y", "z", "i", "j", "k", "i'", "j'", "k'"]
+
+
+def test_sympy_matrix_of_numbers_is_accepted():
+    R_exact = rotation_matrix(sp.Matrix([0, 0, 1]), sp.pi / 3)
+    ax = figures.draw_frame(axes3d(), R_exact, axis=sp.Matrix([0, 0, 1]))
+    np.testing.assert_allclose(tips(ax)["i"], 1.1 * np.array([0.5, np.sqrt(3) / 2, 0]))
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "error", "message"),
+    [
+        ({"ax": "not axes"}, TypeError, "ax must be a 3D Axes"),
+        ({"R": np.eye(2)}, ValueError, "R must have shape"),
+        ({"R": np.stack([np.eye(3)] * 2)}, ValueError, "R must be one 3x3"),
+        ({"R": 2 * np.eye(3)}, ValueError, "R is not a rotation"),
+        ({"R": np.diag([1.0, 1.0, -1.0])}, ValueError, "R is not a rotation"),
+        ({"R": np.full((3, 3), np.nan)}, ValueError, "R holds NaN"),
+        ({"R": sp.eye(3) * sp.Symbol("a")}, TypeError, "R still holds symbols"),
+        ({"axis": [0, 0, 0]}, ValueError, "axis is the zero vector"),
+        ({"axis": [1, 2]}, ValueError, "axis must have shape"),
+        ({"axis": [[1, 0, 0], [0, 1, 0]]}, ValueError, "axis must be one 3-vector"),
+        ({"axis": "z"}, TypeError, "axis is the string"),
+        ({"labels": ("i", "j")}, ValueError, "labels must be three strings"),
+        ({"colors": ("red",)}, ValueError, "colors must be three colours"),
+    ],
+)
+def test_bad_input_is_refused_by_name(kwargs, error, message):
+    arguments = {"ax": axes3d(), "R": R, "axis": E} | kwargs
+    with pytest.raises(error, match=message):
+        figures.draw_frame(**{k: arguments.pop(k) for k in ("ax", "R")}, **arguments)
+
+
+def test_plain_2d_axes_are_refused():
+    with pytest.raises(TypeError, match="ax must be a 3D Axes"):
+        figures.draw_frame(Figure().add_subplot(), R)
