@@ -33,8 +33,18 @@ __all__ = [
 TERM_NAMES = ("origin", "relative", "euler", "coriolis", "centripetal")
 
 
+_OPTIONAL = ("v_origin", "alpha", "a_origin")
+
+
 def _vectors(func: str, **vectors):
-    """Check the named vectors; ``None`` means the zero vector. Returns (symbolic?, list)."""
+    """Check the named vectors. Returns (symbolic?, list of checked vectors).
+
+    ``None`` is the zero vector for the optional arguments (v_origin, alpha, a_origin) and
+    an error for every other one.
+    """
+    for name, value in vectors.items():
+        if value is None and name not in _OPTIONAL:
+            raise TypeError(f"{func}: {name} is None; give a 3-vector")
     if is_symbolic(func, **vectors):
         zero = sp.zeros(3, 1)
         return True, [
