@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 import sympy as sp
 from matplotlib.figure import Figure
+
 from rotkin import figures, rotation_matrix
 
 

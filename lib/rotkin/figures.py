@@ -12,7 +12,7 @@ import sympy as sp
 
 from ._inputs import numeric_array
 
-__all__ = ["draw_frame"]
+__all__ = ["draw_frame", "FRAME_COLORS"]
 
 #: colours of the rotated i, j, k (the fixed x, y, z are drawn grey and dashed)
 FRAME_COLORS = ("tab:red", "tab:green", "tab:blue")
