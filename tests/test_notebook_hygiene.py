@@ -9,6 +9,7 @@ import subprocess
 
 import nbformat
 import pytest
+
 from notebook_tools import ROOT, notebook_paths
 
 NOTEBOOKS = notebook_paths()
