@@ -35,6 +35,9 @@ def execute(path: Path, timeout: int = 600) -> nbformat.NotebookNode:
         timeout=timeout,
         kernel_name="python3",
         record_timing=False,
+        # a cell's prints can reach the client in pieces split at random points; merged,
+        # the stored text is the same in every run
+        coalesce_streams=True,
         resources={"metadata": {"path": str(path.parent)}},
     )
     client.execute()
