@@ -9,7 +9,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
-from rotkin import angular_velocity, rotation_matrix, skew, vee
+from rotkin import angular_velocity, reduce_trig, rotation_matrix, skew, vee
 
 finite = st.floats(-1e3, 1e3, allow_nan=False, allow_infinity=False)
 vectors = arrays(float, 3, elements=finite)
@@ -183,3 +183,47 @@ def test_angular_velocity_needs_symbolic_input():
         angular_velocity(sp.eye(3), "t")
     with pytest.raises(ValueError, match="must be 3x3"):
         angular_velocity(sp.eye(2), t)
+
+
+# ----------------------------------------------------------------------------- reduce_trig
+
+
+def test_reduce_trig_is_an_exact_zero_test_for_rotation_algebra():
+    a, b, c = sp.symbols("a b c")
+    R = rotation_matrix([0, 0, 1], a) * rotation_matrix([1, 0, 0], b)
+    R = R * rotation_matrix([0, 0, 1], c)
+    assert reduce_trig(R.T * R - sp.eye(3)) == sp.zeros(3)
+    assert reduce_trig(R.det()) == 1
+    assert reduce_trig(sp.sin(a) ** 2) == 1 - sp.cos(a) ** 2
+
+
+def test_reduce_trig_leaves_what_is_not_polynomial():
+    a = sp.Symbol("a")
+    expr = 1 / sp.sin(a) + sp.sqrt(sp.cos(a))
+    assert reduce_trig(expr) == expr
+    with pytest.raises(TypeError, match="reduce_trig: expr must be a sympy expression"):
+        reduce_trig("sin(a)**2")
+
+
+def test_vee_of_float_matrices_allows_rounding_only():
+    W = sp.Matrix([[0, -0.1 - 0.2, 0], [0.3, 0, 0], [0, 0, 0]])
+    assert vee(W) == sp.Matrix([0, 0, 0.3])
+    with pytest.raises(ValueError, match="not skew-symmetric"):
+        vee(sp.Matrix([[0, -0.3, 0], [0.4, 0, 0], [0, 0, 0]]))
+
+
+def test_angular_velocity_of_three_rotations_is_reduced():
+    t = sp.symbols("t")
+    a, b, c = (sp.Function(n)(t) for n in "abc")
+    R = rotation_matrix([0, 0, 1], a) * rotation_matrix([1, 0, 0], b)
+    R = R * rotation_matrix([0, 0, 1], c)
+    omega = angular_velocity(R, t)
+    ad, bd, cd = (f.diff(t) for f in (a, b, c))
+    expected = sp.Matrix(
+        [
+            sp.cos(a) * bd + sp.sin(a) * sp.sin(b) * cd,
+            sp.sin(a) * bd - sp.cos(a) * sp.sin(b) * cd,
+            ad + sp.cos(b) * cd,
+        ]
+    )
+    assert sp.expand(omega - expected) == sp.zeros(3, 1)

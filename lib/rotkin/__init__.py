@@ -2,7 +2,8 @@
 
 Small on purpose: what more than one notebook or exercise needs, nothing else.
 
-* rotation: :func:`skew`, :func:`vee`, :func:`rotation_matrix`, :func:`angular_velocity`
+* rotation: :func:`skew`, :func:`vee`, :func:`rotation_matrix`, :func:`angular_velocity`,
+  and :func:`reduce_trig` (the exact, fast sin^2 + cos^2 = 1 reduction the checks use)
 * motion: :func:`cross`, :func:`angular_acceleration`, :func:`absolute_velocity`,
   :func:`absolute_acceleration`, :func:`acceleration_terms`
 
@@ -18,13 +19,14 @@ from .motion import (
     angular_acceleration,
     cross,
 )
-from .rotation import angular_velocity, rotation_matrix, skew, vee
+from .rotation import angular_velocity, reduce_trig, rotation_matrix, skew, vee
 
 __all__ = [
     "skew",
     "vee",
     "rotation_matrix",
     "angular_velocity",
+    "reduce_trig",
     "cross",
     "angular_acceleration",
     "absolute_velocity",

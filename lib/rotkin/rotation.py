@@ -19,7 +19,7 @@ from ._inputs import (
     symbolic_vector,
 )
 
-__all__ = ["skew", "vee", "rotation_matrix", "angular_velocity"]
+__all__ = ["skew", "vee", "rotation_matrix", "angular_velocity", "reduce_trig"]
 
 
 def skew(w):
@@ -74,7 +74,9 @@ def vee(W, *, atol=1e-9):
         W = symbolic_matrix("vee", "W", W)
         for i, j in ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)):
             total = sp.expand(W[i, j] + W[j, i])
-            if total != 0 and sp.simplify(total) != 0:
+            if total == 0 or (total.is_number and total.atoms(sp.Float) and abs(total) < atol):
+                continue  # exactly skew, or floats that miss it by rounding only
+            if sp.simplify(reduce_trig(total)) != 0:
                 raise ValueError(
                     f"vee: W is not skew-symmetric: W[{i},{j}] + W[{j},{i}] = {total}, not 0"
                 )
@@ -183,9 +185,9 @@ def angular_velocity(R, t, *, simplify=True):
     ``R`` is a 3x3 sympy Matrix depending on the symbol ``t`` (it must be a rotation for
     every t). The components of omega are on the **fixed** axes. The antisymmetric part of
     dR/dt R^T is taken, which equals dR/dt R^T itself because R^T R = I; with
-    ``simplify=True`` (the default) each component then goes through ``trigsimp``, which
-    is fast for rotations about one axis; pass ``simplify=False`` for long products of
-    rotations and simplify or evaluate the result yourself.
+    ``simplify=True`` (the default) each component then goes through :func:`reduce_trig`
+    (sin^2 + cos^2 = 1, exact and fast, also for products of several rotations); pass
+    ``simplify=False`` to get the raw antisymmetric part.
 
     >>> import sympy as sp
     >>> t = sp.symbols("t")
@@ -207,5 +209,39 @@ def angular_velocity(R, t, *, simplify=True):
     W = R.diff(t) * R.T
     omega = sp.Matrix([W[2, 1] - W[1, 2], W[0, 2] - W[2, 0], W[1, 0] - W[0, 1]]) / 2
     if simplify:
-        omega = omega.applyfunc(sp.trigsimp)
+        omega = omega.applyfunc(reduce_trig)
     return omega
+
+
+def reduce_trig(expr):
+    """Reduce a polynomial in sines and cosines with sin(x)^2 = 1 - cos(x)^2, exactly.
+
+    After this, each sin(x) appears at most to the first power, so two such polynomials are
+    equal exactly when their reductions are identical: a fast, exact zero test for rotation
+    algebra, where ``simplify`` or ``trigsimp`` can take minutes. Sums of angles are not
+    combined (sin(a)cos(b) + cos(a)sin(b) stays as it is). A sympy Matrix is reduced entry
+    by entry; parts that are not polynomial in a sine or cosine are left alone.
+
+    >>> import sympy as sp
+    >>> a, b = sp.symbols("a b")
+    >>> reduce_trig(sp.sin(a)**2 * sp.cos(b) + sp.cos(a)**2 * sp.cos(b))
+    cos(b)
+    >>> reduce_trig(sp.Matrix([sp.sin(a)**3 + sp.sin(a)*sp.cos(a)**2 - sp.sin(a)]))
+    Matrix([[0]])
+    """
+    if isinstance(expr, sp.MatrixBase):
+        return expr.applyfunc(reduce_trig)
+    if isinstance(expr, str) or not isinstance(expr, (sp.Basic, int, float)):
+        raise TypeError(f"reduce_trig: expr must be a sympy expression; got {expr!r}")
+    expr = sp.expand(sp.sympify(expr))
+    angles = sorted({f.args[0] for f in expr.atoms(sp.sin, sp.cos)}, key=sp.default_sort_key)
+    back = {}
+    for k, angle in enumerate(angles):
+        s, c = sp.Dummy(f"s{k}"), sp.Dummy(f"c{k}")
+        replaced = expr.xreplace({sp.sin(angle): s, sp.cos(angle): c})
+        try:
+            expr = sp.rem(replaced, s**2 + c**2 - 1, s)
+        except sp.PolynomialError:  # sin(x) under a root or in a denominator: leave it
+            expr = replaced
+        back[s], back[c] = sp.sin(angle), sp.cos(angle)
+    return sp.expand(expr).xreplace(back)
