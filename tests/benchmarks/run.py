@@ -1,0 +1,374 @@
+"""Benchmark the set: how long a class waits for each notebook, and rotkin on big batches.
+
+    .venv/bin/python tests/benchmarks/run.py               # 5 runs of each notebook
+    .venv/bin/python tests/benchmarks/run.py --repeats 3
+    .venv/bin/python tests/benchmarks/run.py --quick       # 1 run each, no pytest run
+
+Prints markdown tables (the machine, the targets, the details) to paste into the README;
+progress goes to stderr. Notebooks run from copies in a temporary directory, so nothing git
+tracks is written. Targets: the set within 1.5x of (number of notebooks x the floor, a
+notebook that only imports), no cell over 2 s, pytest under 60 s, an explorer redraw under
+100 ms, rotkin within 2x of scipy.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import platform
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+import tracemalloc
+import warnings
+from datetime import datetime
+from pathlib import Path
+
+import nbformat
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from notebook_tools import KERNEL_ENV, NOTEBOOKS, ROOT, execute, notebook_paths  # noqa: E402
+
+FLOOR = "import matplotlib.pyplot as plt\nimport numpy as np\nimport sympy as sp\n\nimport rotkin"
+
+
+def log(message: str) -> None:
+    print(message, file=sys.stderr, flush=True)
+
+
+def machine() -> str:
+    cpuinfo = Path("/proc/cpuinfo")
+    models = [
+        line.split(":", 1)[1].strip()
+        for line in (cpuinfo.read_text().splitlines() if cpuinfo.exists() else [])
+        if line.startswith("model name")
+    ]
+    import matplotlib
+    import sympy
+
+    try:
+        import scipy
+
+        scipy_version = f"scipy {scipy.__version__}"
+    except ImportError:
+        scipy_version = "scipy not installed"
+    return (
+        f"{os.cpu_count()} cores, {models[0] if models else platform.processor() or 'CPU ?'}, "
+        f"{platform.system()} {platform.machine()}; Python {platform.python_version()}, "
+        f"numpy {np.__version__}, sympy {sympy.__version__}, matplotlib {matplotlib.__version__}"
+        f", {scipy_version}; measured {datetime.now():%Y-%m-%d}"
+    )
+
+
+def table(header: list[str], rows: list[list]) -> str:
+    lines = ["| " + " | ".join(header) + " |", "|" + " --- |" * len(header)]
+    return "\n".join(lines + ["| " + " | ".join(map(str, row)) + " |" for row in rows])
+
+
+def met(ok: bool | None) -> str:
+    return "—" if ok is None else ("yes" if ok else "**no**")
+
+
+# ------------------------------------------------------------------------------ notebooks
+
+
+def wall_time(path: Path) -> float:
+    start = time.perf_counter()
+    execute(path)  # a fresh kernel each time: kernel start and imports included
+    return time.perf_counter() - start
+
+
+def slowest_cell(path: Path) -> tuple[float, str]:
+    """The slowest code cell of one run (kernel-side times from nbclient's record_timing)."""
+    from nbclient import NotebookClient
+
+    nb = nbformat.read(path, as_version=4)
+    NotebookClient(
+        nb,
+        timeout=600,
+        kernel_name="python3",
+        record_timing=True,
+        resources={"metadata": {"path": str(path.parent)}},
+    ).execute()
+    times = []
+    for cell in nb.cells:
+        stamps = cell.metadata.get("execution", {})
+        if "iopub.execute_input" in stamps and "shell.execute_reply" in stamps:
+            start, end = (
+                datetime.fromisoformat(stamps[key])
+                for key in ("iopub.execute_input", "shell.execute_reply")
+            )
+            first = cell.source.strip().splitlines()[0][:40].replace("|", "\\|")
+            times.append(((end - start).total_seconds(), f"[{cell.execution_count}] `{first}`"))
+    return max(times)
+
+
+def bench_notebooks(repeats: int, summary: list) -> str:
+    with tempfile.TemporaryDirectory() as tmp:
+        copy = Path(tmp) / "notebooks"
+        shutil.copytree(NOTEBOOKS, copy, ignore=shutil.ignore_patterns(".ipynb_checkpoints"))
+        paths = [copy / p.relative_to(NOTEBOOKS) for p in notebook_paths()]
+        floor = Path(tmp) / "floor.ipynb"
+        nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(FLOOR)])
+        nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3"}
+        nbformat.write(nb, floor)
+
+        floors, times, failed = [], {p: [] for p in paths}, {}
+        for run in range(repeats):  # the floor runs just before each notebook: interleaved
+            for path in paths:
+                if path in failed:
+                    continue
+                log(f"run {run + 1}/{repeats}: floor, then {path.name}")
+                floors.append(wall_time(floor))
+                try:
+                    times[path].append(wall_time(path))
+                except Exception as err:  # someone's notebook is broken: report it, go on
+                    failed[path] = f"failed: {type(err).__name__}"
+        floor_s = statistics.median(floors)
+        rows = [[f"floor (imports only, {len(floors)} runs)", f"{floor_s:.2f}", "1.00", "", ""]]
+        total, worst = 0.0, (0.0, "")
+        for path in paths:
+            name = str(path.relative_to(copy))
+            if path in failed:
+                rows.append([f"`{name}`", failed[path], "", "", ""])
+                continue
+            log(f"timing the cells of {path.name}")
+            cell_s, cell = slowest_cell(path)
+            worst = max(worst, (cell_s, f"{name} {cell}"))
+            median = statistics.median(times[path])
+            total += median
+            rows.append(
+                [f"`{name}`", f"{median:.2f}", f"{median / floor_s:.2f}", cell, f"{cell_s:.2f}"]
+            )
+        ok = [p for p in paths if p not in failed]
+        ratio = total / (len(ok) * floor_s) if ok else math.nan
+        rows.append([f"**the set ({len(ok)} notebooks)**", f"{total:.2f}", f"{ratio:.2f}", "", ""])
+    summary.append(
+        [
+            "notebooks: set / (n × floor)",
+            "≤ 1.5×",
+            f"{ratio:.2f}× ({total:.1f} s / {len(ok)} × {floor_s:.2f} s)",
+            met(ratio <= 1.5 if ok else None),
+        ]
+    )
+    summary.append(["notebooks: slowest cell", "≤ 2 s", f"{worst[0]:.2f} s", met(worst[0] <= 2)])
+    header = ["notebook", f"median s ({repeats} runs)", "× floor", "slowest cell (1 run)", "s"]
+    return table(header, rows) + "\n\nSlowest cell of the set: " + worst[1]
+
+
+# ------------------------------------------------------------------------------ pytest
+
+
+def bench_pytest(summary: list) -> None:
+    log('running pytest -m "not browser" ...')
+    start = time.perf_counter()
+    result = subprocess.run(
+        [sys.executable, "-m", "pytest", "-q", "-m", "not browser"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
+    elapsed = time.perf_counter() - start
+    last = (result.stdout.strip().splitlines() or ["no output"])[-1].strip("= ")
+    summary.append(
+        [
+            '`pytest -m "not browser"`',
+            "< 60 s",
+            f"{elapsed:.1f} s ({last})",
+            met(elapsed < 60 and result.returncode == 0),
+        ]
+    )
+
+
+# ------------------------------------------------------------------------------ explorer
+
+
+def bench_explorer(repeats: int, summary: list) -> None:
+    """Move each slider of rotkin.explorer.Explorer headlessly (Agg) and time the redraw.
+
+    Setting a slider's value runs its observer at once, which re-renders the figure and
+    replaces the PNG of the explorer's Image widget (see the module's docstring).
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    label = ["explorer: redraw per slider change", "< 100 ms"]
+    try:
+        from rotkin.explorer import Explorer
+    except ModuleNotFoundError as err:
+        if not (err.name or "").startswith("rotkin.explorer"):
+            raise
+        summary.append(label + ["not built yet", "—"])
+        return
+    explorer = Explorer()
+    times = []
+    for _ in range(repeats):
+        for slider in explorer.sliders.values():
+            for fraction in (0.1, 0.3, 0.5, 0.7, 0.9, 0.6):
+                before = explorer.image.value
+                start = time.perf_counter()
+                slider.value = slider.min + fraction * (slider.max - slider.min)
+                times.append(time.perf_counter() - start)
+                assert explorer.image.value != before, "a slider change did not redraw"
+    explorer.close()
+    ms, worst = 1000 * statistics.median(times), 1000 * max(times)
+    label[0] += f" ({len(times)} changes, PNG render included)"
+    summary.append(label + [f"median {ms:.0f} ms, worst {worst:.0f} ms", met(ms < 100)])
+
+
+# ------------------------------------------------------------------------------ batches
+
+
+def best_time(func, repeats: int) -> float:
+    """The best of several runs, as timeit does: the least disturbed by other processes."""
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        func()
+        times.append(time.perf_counter() - start)
+    return min(times)
+
+
+def peak_mb(func) -> float:
+    """Peak memory the call allocates (its output included), by tracemalloc."""
+    tracemalloc.start()
+    func()
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    return peak / 1e6
+
+
+def loop_rotation(axes, angles):
+    """The note's R(e, phi), one pair at a time in plain Python."""
+    out = []
+    for (x, y, z), phi in zip(axes, angles, strict=True):
+        n = math.sqrt(x * x + y * y + z * z)
+        x, y, z = x / n, y / n, z / n
+        c, s = math.cos(phi), math.sin(phi)
+        V = 1 - c
+        out.append(
+            (
+                (c + x * x * V, x * y * V - z * s, x * z * V + y * s),
+                (x * y * V + z * s, c + y * y * V, y * z * V - x * s),
+                (x * z * V - y * s, y * z * V + x * s, c + z * z * V),
+            )
+        )
+    return out
+
+
+def _cross(a, b):
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def loop_acceleration(r, v_rel, a_rel, omega, alpha, a_B):
+    """a_B + a_rel + alpha x r + 2 omega x v_rel + omega x (omega x r), point by point."""
+    out = []
+    for args in zip(r, v_rel, a_rel, omega, alpha, a_B, strict=True):
+        r_, v, a, w, al, aB = args
+        eu, co, ce = _cross(al, r_), _cross(w, v), _cross(w, _cross(w, r_))
+        out.append(tuple(aB[i] + a[i] + eu[i] + 2 * co[i] + ce[i] for i in range(3)))
+    return out
+
+
+def loop_time(loop, args, loop_n: int, n: int, repeats: int) -> str:
+    subset = [a[:loop_n].tolist() for a in args]  # plain lists in, conversion not timed
+    per_item = best_time(lambda: loop(*subset), repeats) / loop_n
+    return f"{1e6 * per_item:.2f} µs/item → {per_item * n:.1f} s"
+
+
+def rotation_row(n: int, repeats: int, loop_n: int, summary: list) -> list:
+    import rotkin
+
+    rng = np.random.default_rng(n)
+    axes, angles = rng.normal(size=(n, 3)), rng.uniform(-np.pi, np.pi, n)
+    ours = best_time(lambda: rotkin.rotation_matrix(axes, angles), repeats)
+    row = [f"`rotation_matrix`, {n:.0e} axis–angle pairs", f"{1e3 * ours:.0f} ms"]
+    row.append(f"{peak_mb(lambda: rotkin.rotation_matrix(axes, angles)):.0f}")
+    row.append(loop_time(loop_rotation, (axes, angles), loop_n, n, repeats))
+    try:
+        from scipy.spatial.transform import Rotation
+    except ImportError:
+        return row + ["scipy not installed", "", ""]
+
+    def scipy_rotation():  # from the same inputs as rotkin: an axis of any length, an angle
+        unit = axes / np.linalg.norm(axes, axis=-1, keepdims=True)
+        return Rotation.from_rotvec(unit * angles[:, None]).as_matrix()
+
+    rotvec = axes / np.linalg.norm(axes, axis=-1, keepdims=True) * angles[:, None]
+    full = best_time(scipy_rotation, repeats)
+    bare = best_time(lambda: Rotation.from_rotvec(rotvec).as_matrix(), repeats)
+    summary.append(
+        [
+            f"`rotation_matrix` {n:.0e} pairs vs scipy",
+            "≤ 2×",
+            f"{ours / full:.2f}× ({ours / bare:.2f}× vs `from_rotvec` alone)",
+            met(ours / full <= 2),
+        ]
+    )
+    row += [f"{1e3 * full:.0f} ms ({1e3 * bare:.0f} ms)", f"{ours / full:.2f}×"]
+    return row + [f"{peak_mb(scipy_rotation):.0f}"]
+
+
+def acceleration_row(n: int, repeats: int, loop_n: int) -> list:
+    import rotkin
+
+    rng = np.random.default_rng(n)
+    args = [rng.normal(size=(n, 3)) for _ in range(6)]  # r, v_rel, a_rel, omega, alpha, a_B
+    ours = best_time(lambda: rotkin.absolute_acceleration(*args), repeats)
+    row = [f"`absolute_acceleration`, {n:.0e} points", f"{1e3 * ours:.0f} ms"]
+    row.append(f"{peak_mb(lambda: rotkin.absolute_acceleration(*args)):.0f}")
+    row.append(loop_time(loop_acceleration, args, loop_n, n, repeats))
+    return row + ["no counterpart", "", ""]
+
+
+def bench_batches(repeats: int, loop_n: int, summary: list) -> str:
+    log("rotkin on batches")
+    rows = [rotation_row(n, repeats, loop_n, summary) for n in (10**5, 10**6)]
+    rows.append(acceleration_row(10**6, repeats, loop_n))
+    header = ["operation", f"rotkin (best of {repeats})", "rotkin peak MB"]
+    header += [f"Python loop (over {loop_n:.0e}, extrapolated)", "scipy (`from_rotvec` alone)"]
+    header += ["rotkin / scipy", "scipy peak MB"]
+    note = (
+        "scipy's time includes building the rotation vector from the same axis and angle "
+        "rotkin gets; in brackets, `Rotation.from_rotvec(rotvec).as_matrix()` alone. Peak MB: "
+        "what the call allocates (tracemalloc), its output included. The Python loop uses "
+        "`math` on plain lists; its time per item is extrapolated to the full batch."
+    )
+    return table(header, rows) + "\n\n" + note
+
+
+# ------------------------------------------------------------------------------ main
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--repeats", type=int, default=5, help="runs of each notebook")
+    parser.add_argument("--quick", action="store_true", help="1 run each, skip pytest")
+    parser.add_argument("--skip-pytest", action="store_true", help="do not time pytest")
+    args = parser.parse_args(argv)
+    repeats = 1 if args.quick else max(1, args.repeats)
+    os.environ.update(KERNEL_ENV)
+    warnings.filterwarnings("ignore", category=UserWarning, module="matplotlib")
+
+    summary: list[list] = []
+    notebooks = bench_notebooks(repeats, summary)
+    if not (args.quick or args.skip_pytest):
+        bench_pytest(summary)
+    bench_explorer(repeats, summary)
+    batches = bench_batches(max(repeats, 3), 10**3 if args.quick else 10**4, summary)
+
+    print(f"Machine: {machine()}.\n")
+    print(table(["measure", "target", "measured", "met"], summary), end="\n\n")
+    print(notebooks, end="\n\n")
+    print(batches)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
