@@ -1,0 +1,669 @@
+"""Figures of the worked example (section 6 of the note): the boat seen from above, and the
+five acceleration terms.
+
+Notebook 05, the interactive explorer (:mod:`rotkin.explorer`) and the exercises draw with
+these, so the pictures agree everywhere.
+
+Frames and units. The fixed frame is the one that coincides with the boat's axes at t = 0:
+x forward, y to port (left), z up; the boat's origin B is at the fixed origin at t = 0. A
+*top view* is the xy plane seen from above (z out of the page); heights are not drawn.
+Positions in m, velocities in m/s, accelerations in m/s^2, times in s, the turn rate in
+rad/s (positive turns left, about +z). Vectors drawn as arrows on a map in metres are
+scaled: a velocity by ``v_scale`` seconds, an acceleration by ``a_scale`` s^2, and the
+legend says so.
+
+* :func:`boat_motion` and :func:`helicopter_path`: the absolute motion, sampled in time;
+* :func:`boat_scene` -> :class:`BoatScene`: the data of one instant and its kinematics
+  (v_B, a_B, omega, the absolute v and a, the five terms, through :mod:`rotkin.motion`);
+* :func:`sketch_boat_axes`: the boat's axes (x forward, y to port, z up) and its turn;
+* :class:`TopView`: the turning circle, both paths, the boat's axes, the v and a arrows and
+  (optionally) the five term arrows, on a matplotlib ``Axes``;
+* :class:`TermArrows`, :class:`TermBars`, :class:`TermMagnitudes`: the five terms as
+  tip-to-tail arrows, as grouped bars by component, and as bars of their magnitudes.
+
+Each drawing class makes its artists once and has an ``update(scene)`` method that only
+moves them, so an interactive figure redraws fast.
+"""
+
+from __future__ import annotations
+
+import numbers
+from dataclasses import dataclass
+
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.lines import Line2D
+from matplotlib.patches import Circle, FancyArrowPatch
+
+from ._inputs import numeric_array
+from .motion import TERM_NAMES, absolute_acceleration, absolute_velocity, acceleration_terms
+from .rotation import rotation_matrix
+
+__all__ = [
+    "TERM_COLORS",
+    "TERM_LABELS",
+    "BoatScene",
+    "boat_scene",
+    "boat_motion",
+    "helicopter_path",
+    "sketch_boat_axes",
+    "TopView",
+    "TermArrows",
+    "TermBars",
+    "TermMagnitudes",
+]
+
+#: one colour per acceleration term (the same in every figure of the set), and for the sum
+TERM_COLORS = {
+    "origin": "tab:blue",
+    "relative": "tab:green",
+    "euler": "tab:purple",
+    "coriolis": "tab:red",
+    "centripetal": "tab:orange",
+    "total": "black",
+}
+
+#: the terms as the note writes them (matplotlib mathtext)
+TERM_LABELS = {
+    "origin": r"$a_B$",
+    "relative": r"$a_{rel}$",
+    "euler": r"$\alpha \times r_{A/B}$",
+    "coriolis": r"$2\omega \times v_{rel}$",
+    "centripetal": r"$\omega \times (\omega \times r_{A/B})$",
+    "total": r"$a$ (sum)",
+}
+
+_HELI_COLOR = "tab:brown"
+_BOAT_COLOR = "0.3"
+_V_COLOR = "tab:cyan"
+
+
+# --------------------------------------------------------------------------- the motion
+
+
+def _scalar(func: str, name: str, value) -> float:
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Real, np.number)):
+        raise TypeError(f"{func}: {name} must be a real number; got {type(value).__name__}")
+    return float(numeric_array(func, name, value, ()))
+
+
+def _positive(func: str, name: str, value) -> float:
+    value = _scalar(func, name, value)
+    if value <= 0:
+        raise ValueError(f"{func}: {name} must be positive; got {value}")
+    return value
+
+
+@dataclass(frozen=True)
+class BoatScene:
+    """One instant of the boat-and-helicopter problem, and its kinematics.
+
+    Built by :func:`boat_scene`. Vectors are float arrays of shape (3,), on the boat's axes
+    at t = 0 (which are also the fixed axes then).
+    """
+
+    speed: float  #: v_B, the boat's speed along its x axis (m/s)
+    turn_rate: float  #: omega, the boat's turn rate about +z (rad/s, positive = left)
+    r_AB: np.ndarray  #: the helicopter's position from the boat, r_A/B (m)
+    v_rel: np.ndarray  #: its velocity seen on the boat's axes (m/s)
+    a_rel: np.ndarray  #: its acceleration seen on the boat's axes (m/s^2)
+    a_B: np.ndarray  #: the boat's acceleration (m/s^2)
+
+    @property
+    def omega(self) -> np.ndarray:
+        """The boat's angular velocity (rad/s): (0, 0, turn_rate)."""
+        return np.array([0.0, 0.0, self.turn_rate])
+
+    @property
+    def v_B(self) -> np.ndarray:
+        """The boat's velocity (m/s): (speed, 0, 0)."""
+        return np.array([self.speed, 0.0, 0.0])
+
+    @property
+    def velocity(self) -> np.ndarray:
+        """The helicopter's absolute velocity v = v_B + v_rel + omega x r_A/B (m/s)."""
+        return absolute_velocity(self.r_AB, self.v_rel, self.omega, self.v_B)
+
+    @property
+    def acceleration(self) -> np.ndarray:
+        """The helicopter's absolute acceleration, the sum of the five terms (m/s^2)."""
+        return absolute_acceleration(self.r_AB, self.v_rel, self.a_rel, self.omega, None, self.a_B)
+
+    @property
+    def terms(self) -> dict[str, np.ndarray]:
+        """The five acceleration terms by name (:data:`rotkin.TERM_NAMES`), in m/s^2."""
+        return acceleration_terms(self.r_AB, self.v_rel, self.a_rel, self.omega, None, self.a_B)
+
+
+def boat_scene(speed, turn_rate, r_AB, v_rel, a_rel, a_B=None) -> BoatScene:
+    """The boat-and-helicopter data of one instant, checked, with its kinematics.
+
+    ``speed`` (m/s) and ``turn_rate`` (rad/s, positive = turning left) describe the boat,
+    which turns at a constant rate (alpha = 0); ``r_AB`` (m), ``v_rel`` (m/s) and ``a_rel``
+    (m/s^2) are the radar's data for the helicopter, on the boat's axes. ``a_B`` (m/s^2)
+    defaults to the boat's exact centripetal acceleration (0, speed * turn_rate, 0); pass
+    another value to reproduce a rounded one, as the note's program does with 1.309.
+
+    >>> import numpy as np
+    >>> s = boat_scene(15, np.radians(5), [420, -212, 236.2], [-53.5, -6.6, 2], [0.4, 13, -0.2])
+    >>> s.a_B.round(4).tolist(), s.velocity.round(4).tolist()
+    ([0.0, 1.309, 0.0], [-19.9995, 30.0519, 2.0])
+    """
+    func = "boat_scene"
+    speed = _scalar(func, "speed", speed)
+    turn_rate = _scalar(func, "turn_rate", turn_rate)
+    vectors = {"r_AB": r_AB, "v_rel": v_rel, "a_rel": a_rel}
+    r_AB, v_rel, a_rel = (numeric_array(func, n, v, (3,)) for n, v in vectors.items())
+    for name, value in zip(vectors, (r_AB, v_rel, a_rel), strict=True):
+        if value.shape != (3,):
+            raise ValueError(f"{func}: {name} must be one 3-vector; got shape {value.shape}")
+    if a_B is None:
+        a_B = np.array([0.0, speed * turn_rate, 0.0])
+    else:
+        a_B = numeric_array(func, "a_B", a_B, (3,))
+        if a_B.shape != (3,):
+            raise ValueError(f"{func}: a_B must be one 3-vector; got shape {a_B.shape}")
+    return BoatScene(speed, turn_rate, r_AB, v_rel, a_rel, a_B)
+
+
+def boat_motion(t, speed, turn_rate):
+    """The boat's position r_B(t) (m) and heading theta(t) (rad) on the fixed axes.
+
+    The boat is at the origin heading along +x at t = 0 and keeps a constant ``speed`` (m/s)
+    and ``turn_rate`` (rad/s): it runs on a circle of radius speed / turn_rate about the
+    centre (0, speed / turn_rate, 0), or on the x axis when the turn rate is zero. ``t`` is
+    a float or an array of times (s); r_B has shape ``t.shape + (3,)``.
+
+    >>> import numpy as np
+    >>> r_B, theta = boat_motion(np.pi / 2, 1.0, 1.0)  # a quarter circle of radius 1
+    >>> np.round(r_B, 12) + 0.0, float(theta)
+    (array([1., 1., 0.]), 1.5707963267948966)
+    """
+    func = "boat_motion"
+    t = numeric_array(func, "t", t, ())
+    speed = _scalar(func, "speed", speed)
+    turn_rate = _scalar(func, "turn_rate", turn_rate)
+    theta = turn_rate * t
+    # sin(theta)/omega and (1 - cos theta)/omega written with sinc, so omega = 0 is the
+    # straight line and there is no 0/0: 1 - cos theta = 2 sin^2(theta/2)
+    x = speed * t * np.sinc(theta / np.pi)
+    y = speed * t * (theta / 2) * np.sinc(theta / (2 * np.pi)) ** 2
+    return np.stack([x, y, np.zeros_like(x)], axis=-1), theta
+
+
+def helicopter_path(t, speed, turn_rate, r_AB, v_rel, a_rel):
+    """The helicopter's absolute position r_A(t) (m) on the fixed axes.
+
+    r_A(t) = r_B(t) + R_z(theta(t)) r_rel(t), where the boat moves as in
+    :func:`boat_motion` and the radar sees the helicopter at
+    r_rel(t) = r_AB + v_rel t + a_rel t^2 / 2 on the boat's axes (the data of t = 0 carried
+    on with constant a_rel: a model for a window of a few seconds around t = 0).
+
+    >>> import numpy as np
+    >>> helicopter_path(0.0, 15, 0.1, [420, -212, 236.2], [0, 0, 0], [0, 0, 0]).tolist()
+    [420.0, -212.0, 236.2]
+    """
+    func = "helicopter_path"
+    t = numeric_array(func, "t", t, ())
+    r_B, theta = boat_motion(t, speed, turn_rate)
+    r0, v0, a0 = (
+        numeric_array(func, name, value, (3,))
+        for name, value in (("r_AB", r_AB), ("v_rel", v_rel), ("a_rel", a_rel))
+    )
+    tt = t[..., None]
+    r_rel = r0 + v0 * tt + 0.5 * a0 * tt**2
+    R = rotation_matrix([0.0, 0.0, 1.0], theta)
+    return r_B + np.einsum("...ij,...j->...i", R, r_rel)
+
+
+# --------------------------------------------------------------------------- drawing
+
+
+def _check_axes(func: str, ax) -> Axes:
+    if not isinstance(ax, Axes):
+        raise TypeError(f"{func}: ax must be a matplotlib Axes (from plt.subplots); got {ax!r}")
+    return ax
+
+
+def _check_scene(func: str, scene) -> BoatScene:
+    if not isinstance(scene, BoatScene):
+        raise TypeError(f"{func}: scene must be a BoatScene (from boat_scene); got {scene!r}")
+    return scene
+
+
+def _arrow(ax, color, lw=2.0, ls="-", zorder=4) -> FancyArrowPatch:
+    arrow = FancyArrowPatch(
+        (0, 0),
+        (0, 0),
+        arrowstyle="-|>",
+        mutation_scale=14,
+        color=color,
+        lw=lw,
+        linestyle=ls,
+        shrinkA=0,
+        shrinkB=0,
+        zorder=zorder,
+    )
+    ax.add_patch(arrow)
+    return arrow
+
+
+def _place(arrow: FancyArrowPatch, start, end, tiny: float) -> None:
+    """Move an arrow; hide it when it is too short to draw a head."""
+    start, end = (float(start[0]), float(start[1])), (float(end[0]), float(end[1]))
+    arrow.set_positions(start, end)
+    arrow.ends = (start, end)  # kept for TopView's limits (matplotlib has no public getter)
+    arrow.set_visible(np.hypot(end[0] - start[0], end[1] - start[1]) > tiny)
+
+
+def sketch_boat_axes(ax, r_AB=None) -> None:
+    """A sketch of the boat from above with its axes: x forward, y to port, z up (out of
+    the page), the left turn about +z, and the turn's centre along +y. With ``r_AB`` (m)
+    a dashed arrow shows the direction in which the radar sees the helicopter. The sketch
+    is not to scale (the boat is drawn 2 units long) and has no axes frame.
+
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> fig, ax = plt.subplots()
+    >>> sketch_boat_axes(ax, r_AB=[420, -212, 236.2])
+    >>> ax.get_aspect()
+    1.0
+    >>> plt.close(fig)
+    """
+    _check_axes("sketch_boat_axes", ax)
+    hull = np.array([[1.0, 0.0], [0.55, 0.3], [-1.0, 0.3], [-1.0, -0.3], [0.55, -0.3]])
+    ax.fill(hull[:, 0], hull[:, 1], color="0.85", ec="0.3", lw=1.2, zorder=1)
+    arrow = {"arrowstyle": "-|>", "color": "black", "lw": 1.6, "mutation_scale": 16}
+    ax.annotate("", xy=(1.9, 0), xytext=(0, 0), arrowprops=arrow, zorder=3)
+    ax.annotate("", xy=(0, 1.9), xytext=(0, 0), arrowprops=arrow, zorder=3)
+    ax.text(1.95, 0.05, "x: forward", fontsize=10, va="bottom")
+    ax.text(0.08, 1.95, "y: to port (left)", fontsize=10, va="bottom")
+    ax.plot([0], [0], "o", ms=11, mfc="white", mec="black", zorder=4)
+    ax.plot([0], [0], ".", ms=5, color="black", zorder=5)
+    ax.text(-0.15, -0.55, "z: up, out of the page", fontsize=10, ha="right")
+    turn = {**arrow, "color": "tab:red", "connectionstyle": "arc3,rad=0.45"}
+    ax.annotate("", xy=(0.9, 1.2), xytext=(1.5, -0.2), arrowprops=turn, zorder=2)
+    ax.text(1.55, 0.85, "turning left:\nω along +z", color="tab:red", fontsize=10)
+    ax.plot([0], [2.6], "+", ms=10, color="0.4")
+    ax.text(0.12, 2.6, "centre of the turn (+y)", fontsize=9, color="0.35", va="center")
+    if r_AB is not None:
+        r = numeric_array("sketch_boat_axes", "r_AB", r_AB, (3,)).reshape(3)
+        direction = r[:2] / max(float(np.hypot(*r[:2])), 1e-12)
+        end = 2.2 * direction
+        ax.annotate(
+            "",
+            xy=tuple(end),
+            xytext=(0, 0),
+            arrowprops={**arrow, "color": _HELI_COLOR, "ls": "--", "lw": 1.3},
+            zorder=2,
+        )
+        label = "radar: helicopter\n(direction of r_A/B)"
+        ax.text(*(end - [0, 0.15]), label, fontsize=9, color=_HELI_COLOR, va="top", ha="center")
+    ax.set_xlim(-2.4, 3.6)
+    ax.set_ylim(-1.6, 3.0)
+    ax.set_aspect("equal")
+    ax.axis("off")
+
+
+class TermArrows:
+    """The five acceleration terms drawn tip to tail in the xy plane, and their sum.
+
+    Each term is an arrow starting where the previous one ends (in the order of
+    :data:`rotkin.TERM_NAMES`), so the black arrow from the first tail to the last head is
+    the absolute acceleration. A vector a (m/s^2) is drawn as ``scale * a`` from ``origin``
+    (in the axes' data units: m/s^2 with scale 1, metres on a map with scale in s^2). A term
+    too short to draw (alpha x r = 0 here) is hidden but keeps its legend entry.
+
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> import numpy as np
+    >>> fig, ax = plt.subplots()
+    >>> s = boat_scene(15, np.radians(5), [420, -212, 236.2], [-53.5, -6.6, 2], [0.4, 13, -0.2])
+    >>> arrows = TermArrows(ax, s)
+    >>> [round(float(x), 3) for x in arrows.tip]  # the head of the sum: (a_x, a_y)
+    [-1.647, 6.586]
+    >>> plt.close(fig)
+    """
+
+    def __init__(self, ax, scene, *, origin=(0.0, 0.0), scale=1.0, fit=True):
+        func = "TermArrows"
+        self.ax = _check_axes(func, ax)
+        _check_scene(func, scene)
+        self.scale = _positive(func, "scale", scale)
+        self.origin = numeric_array(func, "origin", origin, (2,)).reshape(2)
+        self.arrows = {name: _arrow(ax, TERM_COLORS[name], lw=2.5) for name in TERM_NAMES}
+        self.total = _arrow(ax, TERM_COLORS["total"], lw=1.8, ls="--", zorder=5)
+        self.tip = self.origin.copy()
+        self.update(scene)
+        if fit:
+            self.fit_view()
+
+    def fit_view(self, pad=0.12) -> None:
+        """Set the axes' limits to hold every arrow (patches do not autoscale), equal aspect."""
+        ends = np.array([a.ends for a in (*self.arrows.values(), self.total)]).reshape(-1, 2)
+        lo, hi = ends.min(axis=0), ends.max(axis=0)
+        half = (0.5 + pad) * max(float((hi - lo).max()), 1e-12)  # a square view
+        mid = (lo + hi) / 2
+        self.ax.set_xlim(mid[0] - half, mid[0] + half)
+        self.ax.set_ylim(mid[1] - half, mid[1] + half)
+        self.ax.set_aspect("equal", adjustable="box")
+
+    def artists(self) -> list:
+        """The artists :meth:`update` moves (for blitting: draw them over a still background)."""
+        return [*self.arrows.values(), self.total]
+
+    def handles(self) -> list[Line2D]:
+        """Legend handles, one per term and one for the sum."""
+        return [
+            Line2D([], [], color=TERM_COLORS[name], lw=2.5, label=TERM_LABELS[name])
+            for name in TERM_NAMES
+        ] + [Line2D([], [], color="black", lw=1.8, ls="--", label=TERM_LABELS["total"])]
+
+    def update(self, scene, origin=None) -> None:
+        """Move the arrows to another scene (and, optionally, another origin)."""
+        _check_scene("TermArrows.update", scene)
+        if origin is not None:
+            self.origin = numeric_array("TermArrows.update", "origin", origin, (2,)).reshape(2)
+        tiny = 1e-9 * self.scale
+        tail = self.origin.copy()
+        for name, term in scene.terms.items():
+            head = tail + self.scale * term[:2]
+            _place(self.arrows[name], tail, head, tiny)
+            tail = head
+        self.tip = tail
+        _place(self.total, self.origin, tail, tiny)
+
+
+class TermBars:
+    """The five acceleration terms and their sum as grouped bars, one group per component.
+
+    A student reads off at a glance which term is large along which axis (m/s^2).
+
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> import numpy as np
+    >>> fig, ax = plt.subplots()
+    >>> s = boat_scene(15, np.radians(5), [420, -212, 236.2], [-53.5, -6.6, 2], [0.4, 13, -0.2])
+    >>> bars = TermBars(ax, s)
+    >>> round(bars.bars["coriolis"][1].get_height(), 4)  # the Coriolis term's y component
+    -9.3375
+    >>> plt.close(fig)
+    """
+
+    def __init__(self, ax, scene):
+        self.ax = _check_axes("TermBars", ax)
+        _check_scene("TermBars", scene)
+        names = (*TERM_NAMES, "total")
+        width = 0.8 / len(names)
+        x = np.arange(3)
+        self.bars = {}
+        for k, name in enumerate(names):
+            self.bars[name] = ax.bar(
+                x + (k - (len(names) - 1) / 2) * width,
+                np.zeros(3),
+                width,
+                color=TERM_COLORS[name],
+                label=TERM_LABELS[name],
+                edgecolor="black" if name == "total" else "none",
+                hatch="//" if name == "total" else None,
+            )
+        ax.axhline(0.0, color="black", lw=0.8)
+        ax.set_xticks(x, ["x (forward)", "y (port)", "z (up)"])
+        ax.set_ylabel("component (m/s²)")
+        self.update(scene)
+
+    def artists(self) -> list:
+        """The artists :meth:`update` changes (the vertical axis changes too)."""
+        return [bar for bars in self.bars.values() for bar in bars]
+
+    def update(self, scene) -> None:
+        """Set the bar heights from another scene and rescale the vertical axis."""
+        _check_scene("TermBars.update", scene)
+        values = dict(scene.terms, total=scene.acceleration)
+        for name, bars in self.bars.items():
+            for bar, value in zip(bars, values[name], strict=True):
+                bar.set_height(float(value))
+        top = max(float(np.abs(v).max()) for v in values.values())
+        self.ax.set_ylim(-1.15 * top, 1.15 * top)
+
+
+class TermMagnitudes:
+    """The magnitudes |term| of the five terms and of their sum as horizontal bars (m/s^2).
+
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> import numpy as np
+    >>> fig, ax = plt.subplots()
+    >>> s = boat_scene(15, np.radians(5), [420, -212, 236.2], [-53.5, -6.6, 2], [0.4, 13, -0.2])
+    >>> mags = TermMagnitudes(ax, s)
+    >>> mags.texts["coriolis"].get_text()
+    '9.41'
+    >>> plt.close(fig)
+    """
+
+    def __init__(self, ax, scene, *, xmax=None):
+        self.ax = _check_axes("TermMagnitudes", ax)
+        _check_scene("TermMagnitudes", scene)
+        self.xmax = None if xmax is None else _positive("TermMagnitudes", "xmax", xmax)
+        names = (*TERM_NAMES, "total")
+        y = np.arange(len(names))[::-1]
+        container = ax.barh(y, np.zeros(len(names)), color=[TERM_COLORS[n] for n in names])
+        self.bars = dict(zip(names, container, strict=True))
+        self.texts = {
+            name: ax.text(0, yy, "", va="center", ha="left", fontsize=9)
+            for name, yy in zip(names, y, strict=True)
+        }
+        ax.set_yticks(y, [TERM_LABELS[n] for n in names])
+        ax.set_xlabel("magnitude (m/s²)")
+        self.update(scene)
+
+    def artists(self) -> list:
+        """The artists :meth:`update` changes. The axis limit changes too: to 1.3 times the
+        largest magnitude or, when ``xmax`` was given, only when a bar would not fit (it then
+        doubles, and never shrinks)."""
+        return [*self.bars.values(), *self.texts.values()]
+
+    def update(self, scene) -> None:
+        """Set the bar lengths and their printed values from another scene."""
+        _check_scene("TermMagnitudes.update", scene)
+        values = dict(scene.terms, total=scene.acceleration)
+        sizes = {name: float(np.linalg.norm(values[name])) for name in self.bars}
+        biggest = max(sizes.values())
+        if self.xmax is None:
+            xmax = max(1.3 * biggest, 1e-9)
+        else:  # a given scale only ever doubles, so that a moving figure rescales rarely
+            xmax = max(self.xmax, self.ax.get_xlim()[1])
+            while 1.2 * biggest > xmax:
+                xmax *= 2
+        for name, size in sizes.items():
+            self.bars[name].set_width(size)
+            self.texts[name].set_text(f"{size:.2f}")
+            self.texts[name].set_x(size + 0.02 * xmax)
+        self.ax.set_xlim(0, xmax)
+
+
+class TopView:
+    """The boat's turning circle and both paths seen from above, with arrows at t = 0.
+
+    Draws, on ``ax`` in metres: the turning circle and its centre (dashed), the boat's path
+    and the helicopter's absolute path over ``-window <= t <= window`` seconds (dots every
+    second, the helicopter's height not shown), the boat's x (forward) and y (port) axes at
+    t = 0 with z up out of the page, and at t = 0 the velocities (drawn as ``v_scale`` s of
+    travel) and accelerations (drawn as ``a_scale`` s^2 times the acceleration) of the boat
+    and the helicopter. ``legend_loc`` is passed to ``ax.legend`` (a fixed place redraws
+    faster than "best"). With ``terms=True`` the helicopter's acceleration is drawn as its
+    five terms tip to tail (:class:`TermArrows`) instead of one arrow.
+
+    The view's limits are fixed from the first scene (or given as ``xlim``, ``ylim``) and
+    kept by :meth:`update`, so that a changing scene is seen against a still map.
+
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> import numpy as np
+    >>> fig, ax = plt.subplots()
+    >>> s = boat_scene(15, np.radians(5), [420, -212, 236.2], [-53.5, -6.6, 2], [0.4, 13, -0.2])
+    >>> view = TopView(ax, s)
+    >>> round(view.circle.get_radius(), 1)  # the turning radius v_B / omega, in m
+    171.9
+    >>> plt.close(fig)
+    """
+
+    def __init__(
+        self,
+        ax,
+        scene,
+        *,
+        window=5.0,
+        v_scale=4.0,
+        a_scale=25.0,
+        terms=False,
+        xlim=None,
+        ylim=None,
+        legend=True,
+        legend_loc="best",
+    ):
+        func = "TopView"
+        self.ax = _check_axes(func, ax)
+        _check_scene(func, scene)
+        self.window = _positive(func, "window", window)
+        self.v_scale = _positive(func, "v_scale", v_scale)
+        self.a_scale = _positive(func, "a_scale", a_scale)
+        self.t = np.linspace(-self.window, self.window, 161)
+        self.t_dots = np.arange(-np.floor(self.window), np.floor(self.window) + 1)
+
+        self.circle = Circle((0, 0), 1.0, fill=False, ls="--", lw=1, color="0.55", zorder=1)
+        ax.add_patch(self.circle)
+        (self.centre,) = ax.plot([], [], "+", color="0.45", ms=9, zorder=1)
+        (self.boat_line,) = ax.plot([], [], "-", color=_BOAT_COLOR, lw=2, zorder=2)
+        (self.boat_dots,) = ax.plot([], [], ".", color=_BOAT_COLOR, ms=4, zorder=2)
+        (self.heli_line,) = ax.plot([], [], "-", color=_HELI_COLOR, lw=2, zorder=2)
+        (self.heli_dots,) = ax.plot([], [], ".", color=_HELI_COLOR, ms=4, zorder=2)
+        (self.boat_now,) = ax.plot([0], [0], marker=">", color=_BOAT_COLOR, ms=9, zorder=6)
+        (self.heli_now,) = ax.plot([], [], "o", color=_HELI_COLOR, ms=8, zorder=6)
+
+        self.v_B_arrow = _arrow(ax, _V_COLOR, lw=2.2)
+        self.v_arrow = _arrow(ax, _V_COLOR, lw=2.2)
+        self.a_B_arrow = _arrow(ax, TERM_COLORS["origin"], lw=2.2)
+        self.terms = None
+        self.a_arrow = None
+        if terms:
+            self.terms = TermArrows(ax, scene, scale=self.a_scale, fit=False)
+        else:
+            self.a_arrow = _arrow(ax, TERM_COLORS["total"], lw=2.2)
+
+        self._draw_boat_axes(scene)
+        self.update(scene)
+        if xlim is None or ylim is None:
+            auto_x, auto_y = self._limits()
+        ax.set_xlim(auto_x if xlim is None else xlim)
+        ax.set_ylim(auto_y if ylim is None else ylim)
+        ax.set_aspect("equal", adjustable="box")
+        ax.set_xlabel("x (m): the boat's heading at t = 0")
+        ax.set_ylabel("y (m): to port")
+        ax.grid(True, lw=0.4, alpha=0.5)
+        if legend:
+            ax.legend(handles=self.handles(), loc=legend_loc, fontsize=8, framealpha=0.9)
+
+    def _draw_boat_axes(self, scene) -> None:
+        length = 0.2 * max(float(np.hypot(*scene.r_AB[:2])), 100.0)
+        for end, text in (((length, 0), "x"), ((0, length), "y")):
+            self.ax.annotate(
+                "",
+                xy=end,
+                xytext=(0, 0),
+                arrowprops={"arrowstyle": "-|>", "color": "black", "lw": 1.2},
+                zorder=5,
+            )
+            self.ax.annotate(
+                text, end, textcoords="offset points", xytext=(4, 4), fontsize=9, zorder=5
+            )
+        self.ax.annotate(
+            "z ⊙", (0, 0), textcoords="offset points", xytext=(-22, -14), fontsize=9, zorder=5
+        )
+
+    def handles(self) -> list[Line2D]:
+        """Legend handles for what the view draws."""
+        a = f"× {self.a_scale:g} s²"
+        handles = [
+            Line2D([], [], color=_BOAT_COLOR, marker=">", lw=2, label="boat B (marker: t = 0)"),
+            Line2D([], [], color=_HELI_COLOR, marker="o", lw=2, label="helicopter A (t = 0)"),
+            Line2D([], [], color="0.55", ls="--", label="turning circle"),
+            Line2D([], [], color=_V_COLOR, lw=2.2, label=f"velocities × {self.v_scale:g} s"),
+            Line2D([], [], color=TERM_COLORS["origin"], lw=2.2, label=f"boat's $a_B$ {a}"),
+        ]
+        if self.terms is None:
+            label = f"helicopter's $a$ {a}"
+            handles.append(Line2D([], [], color=TERM_COLORS["total"], lw=2.2, label=label))
+        else:
+            label = f"helicopter's 5 terms tip to tail {a},\ndashed: their sum $a$"
+            handles.append(Line2D([], [], color=TERM_COLORS["total"], lw=1.8, ls="--", label=label))
+        return handles
+
+    def artists(self) -> list:
+        """The artists :meth:`update` moves (for blitting: draw them over a still background).
+
+        Everything else (axes, boat axes, legend) stays as it is.
+        """
+        moving = [
+            self.circle,
+            self.centre,
+            self.boat_line,
+            self.boat_dots,
+            self.heli_line,
+            self.heli_dots,
+            self.v_B_arrow,
+            self.a_B_arrow,
+            self.v_arrow,
+        ]
+        moving += self.terms.artists() if self.terms is not None else [self.a_arrow]
+        return [*moving, self.boat_now, self.heli_now]
+
+    def update(self, scene) -> None:
+        """Redraw for another scene, moving the existing artists (the view stays put)."""
+        _check_scene("TopView.update", scene)
+        s = scene
+        if s.turn_rate != 0.0:
+            radius = s.speed / s.turn_rate
+            self.circle.set_center((0.0, radius))
+            self.circle.set_radius(abs(radius))
+            self.circle.set_visible(True)
+            self.centre.set_data([0.0], [radius])
+        else:  # a straight course has no circle
+            self.circle.set_visible(False)
+            self.centre.set_data([], [])
+        r_B, _ = boat_motion(self.t, s.speed, s.turn_rate)
+        dots_B, _ = boat_motion(self.t_dots, s.speed, s.turn_rate)
+        r_A = helicopter_path(self.t, s.speed, s.turn_rate, s.r_AB, s.v_rel, s.a_rel)
+        dots_A = helicopter_path(self.t_dots, s.speed, s.turn_rate, s.r_AB, s.v_rel, s.a_rel)
+        self.boat_line.set_data(r_B[:, 0], r_B[:, 1])
+        self.boat_dots.set_data(dots_B[:, 0], dots_B[:, 1])
+        self.heli_line.set_data(r_A[:, 0], r_A[:, 1])
+        self.heli_dots.set_data(dots_A[:, 0], dots_A[:, 1])
+        here = s.r_AB[:2]
+        self.heli_now.set_data([here[0]], [here[1]])
+        tiny = 1e-6
+        zero = np.zeros(2)
+        _place(self.v_B_arrow, zero, self.v_scale * s.v_B[:2], tiny)
+        _place(self.a_B_arrow, zero, self.a_scale * s.a_B[:2], tiny)
+        _place(self.v_arrow, here, here + self.v_scale * s.velocity[:2], tiny)
+        if self.terms is not None:
+            self.terms.update(s, origin=here)
+        else:
+            _place(self.a_arrow, here, here + self.a_scale * s.acceleration[:2], tiny)
+
+    def _limits(self):
+        """Limits that hold both paths, the arrows at t = 0, and the turning circle if near."""
+        pts = [self.boat_line.get_xydata(), self.heli_line.get_xydata()]
+        for arrow in (self.v_B_arrow, self.a_B_arrow, self.v_arrow, self.a_arrow):
+            if arrow is not None:
+                pts.append(np.array(arrow.ends))
+        if self.terms is not None:
+            pts += [np.array(a.ends) for a in self.terms.arrows.values()]
+        if self.circle.get_visible() and self.circle.get_radius() < 2000:
+            cx, cy = self.circle.get_center()
+            r = self.circle.get_radius()
+            pts.append(np.array([[cx - r, cy - r], [cx + r, cy + r]]))
+        pts = np.vstack(pts)
+        lo, hi = pts.min(axis=0), pts.max(axis=0)
+        pad = 0.08 * (hi - lo).max()
+        return (lo[0] - pad, hi[0] + pad), (lo[1] - pad, hi[1] + pad)
