@@ -41,6 +41,7 @@ def execute(path: Path, timeout: int = 600) -> nbformat.NotebookNode:
         resources={"metadata": {"path": str(path.parent)}},
     )
     client.execute()
+    drop_live_widgets(nb)
     nb.metadata["kernelspec"] = {
         "display_name": "Python 3 (ipykernel)",
         "language": "python",
@@ -52,3 +53,26 @@ def execute(path: Path, timeout: int = 600) -> nbformat.NotebookNode:
 def to_text(nb: nbformat.NotebookNode) -> str:
     """The notebook as the bytes it is stored with (nbformat's own layout, final newline)."""
     return nbformat.writes(nb) + "\n"
+
+
+#: the MIME type of a live ipywidgets view; its model_id is a fresh random UUID each run
+WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
+
+
+def drop_live_widgets(nb: nbformat.NotebookNode) -> nbformat.NotebookNode:
+    """Remove what only a running kernel can use, so that two runs give the same bytes.
+
+    A displayed widget stores a view whose ``model_id`` is random, and the client saves
+    every widget model's state (random ids again) in ``metadata.widgets``. Neither can
+    work without the kernel that made them: opened later, JupyterLab would show "Error
+    displaying widget: model not found". So the view is dropped from each output and the
+    saved state from the metadata; what the output also carries stays (the explorer of
+    notebook 05 puts a PNG of its first frame and a fixed text beside its view), which is
+    what a reader sees before running the cell, and what nbval compares (nbval ignores
+    widget views anyway). Running the cell brings the live widget back.
+    """
+    nb.metadata.pop("widgets", None)
+    for cell in nb.cells:
+        for output in cell.get("outputs", []):
+            output.get("data", {}).pop(WIDGET_VIEW, None)
+    return nb

@@ -1,0 +1,248 @@
+"""The interactive explorer of the boat-and-helicopter example (notebook 05, classroom use).
+
+Three sliders (the boat's turn rate, the boat's speed, and a factor on the radar's relative
+velocity v_rel) redraw the top view of :class:`rotkin.topview.TopView` with the five
+acceleration terms tip to tail, and a bar chart of their magnitudes, so that a class sees
+the Coriolis term 2 omega x v_rel grow with v_rel and with the turn rate, while the boat's
+speed moves only a_B = v_B omega.
+
+The boat's acceleration is the exact a_B = v_B omega (not the note's rounded 1.309), and the
+radar's position and acceleration data stay those of the note.
+
+How it is built, for whoever drives it (a browser test, a benchmark):
+
+* ``Explorer().widget`` is an ``ipywidgets.VBox`` with the DOM class ``rotkin-explorer``
+  holding three ``FloatSlider`` (classes ``rotkin-explorer-turn-rate``,
+  ``rotkin-explorer-speed``, ``rotkin-explorer-v-rel``), an ``HTML`` read-out (class
+  ``rotkin-explorer-readout``: the current values and |2 omega x v_rel|) and an ``Image``
+  (an ``<img>`` with class ``rotkin-explorer-figure``) whose PNG is replaced on every
+  change: its ``src`` (a new blob URL) changes each time the figure is redrawn.
+* The figure is a matplotlib ``Figure`` outside pyplot, drawn with Agg; a change moves the
+  existing artists and renders one PNG (no new figure), a few tens of milliseconds.
+* Displaying an ``Explorer`` gives one output holding the live widget, a PNG of the current
+  frame (what a viewer without widgets, or a stored notebook, shows) and a fixed text.
+* :meth:`Explorer.update` sets any of the three values from code and redraws once.
+"""
+
+from __future__ import annotations
+
+import base64
+import io
+import math
+import numbers
+
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+from PIL import Image as PILImage
+
+from .topview import TermMagnitudes, TopView, boat_scene
+
+try:
+    import ipywidgets as widgets
+except ImportError as err:  # pragma: no cover - ipywidgets is pinned in environment.txt
+    raise ImportError(
+        "rotkin.explorer needs ipywidgets: install the pinned environment with "
+        "`python -m pip install -r environment.txt` (or `pip install ipywidgets==8.1.9`)"
+    ) from err
+
+__all__ = ["Explorer", "NOTE_R_AB", "NOTE_V_REL", "NOTE_A_REL", "SLIDERS"]
+
+#: the radar's data in the note's worked example, on the boat's axes (m, m/s, m/s^2)
+NOTE_R_AB = (420.0, -212.0, 236.2)
+NOTE_V_REL = (-53.5, -6.6, 2.0)
+NOTE_A_REL = (0.4, 13.0, -0.2)
+
+#: the sliders: name -> (label, minimum, maximum, step, the note's value, DOM class)
+SLIDERS = {
+    "turn_rate_deg": ("turn rate ω (°/s)", -10.0, 10.0, 0.5, 5.0, "rotkin-explorer-turn-rate"),
+    "speed": ("boat speed v_B (m/s)", 0.0, 30.0, 0.5, 15.0, "rotkin-explorer-speed"),
+    "v_rel_scale": ("v_rel × (radar's)", 0.0, 2.0, 0.05, 1.0, "rotkin-explorer-v-rel"),
+}
+
+_TEXT = (
+    "Explorer: top view of the boat and the helicopter with the five acceleration terms; "
+    "sliders for the turn rate ω, the boat speed v_B and the relative velocity v_rel "
+    "(run the cell in JupyterLab to move them)"
+)
+
+
+class Explorer:
+    """Sliders for the boat's turn rate and speed and the radar's v_rel, and the figure.
+
+    ``turn_rate_deg`` (°/s, positive turns left), ``speed`` (m/s) and ``v_rel_scale`` (the
+    radar's v_rel is multiplied by it; 1 is the note's data) start the sliders; ``dpi``
+    sets the figure's resolution (it is 10 x 5.8 inches: 900 x 522 pixels at 90 dpi).
+
+    >>> ex = Explorer()
+    >>> round(float(ex.scene.terms["coriolis"][1]), 4)
+    -9.3375
+    >>> ex.update(v_rel_scale=2.0)
+    >>> round(float(ex.scene.terms["coriolis"][1]), 4)  # twice v_rel, twice the Coriolis term
+    -18.675
+    >>> ex.frame_png()[:4]
+    b'\\x89PNG'
+    >>> ex.close()
+    """
+
+    def __init__(self, *, turn_rate_deg=5.0, speed=15.0, v_rel_scale=1.0, dpi=90):
+        values = {"turn_rate_deg": turn_rate_deg, "speed": speed, "v_rel_scale": v_rel_scale}
+        for name, value in values.items():
+            _check_value("Explorer", name, value)
+        if isinstance(dpi, bool) or not isinstance(dpi, numbers.Real) or not 20 <= dpi <= 300:
+            raise ValueError(f"Explorer: dpi must be a number from 20 to 300; got {dpi!r}")
+        self._values = {name: float(value) for name, value in values.items()}
+        self._hold = False
+        self.scene = self._scene()
+
+        self.figure = Figure(figsize=(10, 5.8), dpi=dpi)
+        FigureCanvasAgg(self.figure)
+        ax_view, self._ax_bars = self.figure.subplots(1, 2, width_ratios=[2.2, 1])
+        self.view = TopView(
+            ax_view, self.scene, terms=True, xlim=(-300, 900), ylim=(-560, 420), legend=False
+        )
+        ax_view.set_title("Top view at t = 0 (z up, out of the page)", fontsize=10)
+        self.bars = TermMagnitudes(self._ax_bars, self.scene, xmax=20.0)
+        self._ax_bars.set_title("the five terms, magnitudes", fontsize=10)
+        self.figure.suptitle(
+            "Watch the Coriolis term 2ω × v_rel (red) grow with v_rel and with ω", fontsize=11
+        )
+        # the legend sits below the axes, where no moving artist ever draws over it
+        self.figure.legend(
+            handles=self.view.handles(), loc="lower center", ncols=3, fontsize=8, frameon=False
+        )
+        # fixed margins (what tight_layout finds, without its cost at every start)
+        self.figure.subplots_adjust(left=0.085, right=0.975, bottom=0.22, top=0.885, wspace=0.3)
+        # Blitting: the axes, ticks and legend are drawn once into a background; a change
+        # redraws only the artists that move, over a copy of it.
+        self._moving = [
+            *sorted(self.view.artists(), key=lambda a: a.get_zorder()),
+            *self.bars.artists(),
+        ]
+        for artist in self._moving:
+            artist.set_animated(True)
+        self._background = None
+
+        self.sliders = {}
+        for name, (label, lo, hi, step, _, css) in SLIDERS.items():
+            slider = widgets.FloatSlider(
+                value=self._values[name],
+                min=lo,
+                max=hi,
+                step=step,
+                description=label,
+                continuous_update=True,
+                readout_format=".2f" if step < 0.1 else ".1f",
+                style={"description_width": "11em"},
+                layout=widgets.Layout(width="32em"),
+            )
+            slider.add_class(css)
+            slider.observe(self._on_slider, names="value")
+            self.sliders[name] = slider
+        self.readout = widgets.HTML()
+        self.readout.add_class("rotkin-explorer-readout")
+        self.image = widgets.Image(format="png")
+        self.image.add_class("rotkin-explorer-figure")
+        self.widget = widgets.VBox([*self.sliders.values(), self.readout, self.image])
+        self.widget.add_class("rotkin-explorer")
+        self._redraw()
+
+    # ------------------------------------------------------------------ state
+
+    def _scene(self):
+        v = self._values
+        return boat_scene(
+            v["speed"],
+            math.radians(v["turn_rate_deg"]),
+            NOTE_R_AB,
+            v["v_rel_scale"] * np.asarray(NOTE_V_REL),
+            NOTE_A_REL,
+        )
+
+    def _on_slider(self, change) -> None:
+        owner = change["owner"]
+        name = next(n for n, s in self.sliders.items() if s is owner)
+        self._values[name] = float(change["new"])
+        if not self._hold:
+            self._redraw()
+
+    def update(self, **values) -> None:
+        """Set any of ``turn_rate_deg``, ``speed``, ``v_rel_scale`` (sliders too); redraw once."""
+        for name, value in values.items():
+            if name not in SLIDERS:
+                raise TypeError(
+                    f"Explorer.update: unknown value {name!r}; use one of {', '.join(SLIDERS)}"
+                )
+            _check_value("Explorer.update", name, value)
+        self._hold = True
+        try:
+            for name, value in values.items():
+                self._values[name] = float(value)
+                self.sliders[name].value = float(value)
+        finally:
+            self._hold = False
+        self._redraw()
+
+    # ------------------------------------------------------------------ drawing
+
+    def _redraw(self) -> None:
+        self.scene = self._scene()
+        limits = self._ax_bars.get_xlim()
+        self.view.update(self.scene)
+        self.bars.update(self.scene)
+        if self._ax_bars.get_xlim() != limits:  # the bars' scale grew: a new background
+            self._background = None
+        self._png = self._render()
+        self.image.value = self._png
+        self.readout.value = self._readout()
+
+    def _render(self) -> bytes:
+        canvas = self.figure.canvas
+        if self._background is None:
+            canvas.draw()  # everything except the moving (animated) artists
+            self._background = canvas.copy_from_bbox(self.figure.bbox)
+        else:
+            canvas.restore_region(self._background)
+        renderer = canvas.get_renderer()
+        for artist in self._moving:
+            artist.draw(renderer)
+        width, height = canvas.get_width_height()
+        frame = PILImage.frombuffer("RGBA", (width, height), canvas.buffer_rgba(), "raw")
+        buffer = io.BytesIO()
+        # light compression: the image goes to the browser at every slider move
+        frame.save(buffer, format="png", compress_level=1)
+        return buffer.getvalue()
+
+    def _readout(self) -> str:
+        s, v = self.scene, self._values
+        coriolis = float(np.linalg.norm(s.terms["coriolis"]))
+        return (
+            f"ω = {v['turn_rate_deg']:.1f} °/s, v_B = {v['speed']:.1f} m/s, "
+            f"|v_rel| = {np.linalg.norm(s.v_rel):.1f} m/s &nbsp;→&nbsp; "
+            f"<b>|2ω × v_rel| = {coriolis:.2f} m/s²</b>, "
+            f"a_B = {s.a_B[1]:.2f} m/s², |a| = {np.linalg.norm(s.acceleration):.2f} m/s²"
+        )
+
+    def frame_png(self) -> bytes:
+        """The figure as it is now, as PNG bytes (the same bytes for the same values)."""
+        return self._png
+
+    def close(self) -> None:
+        """Close the widgets (the figure is not managed by pyplot and needs no closing)."""
+        self.widget.close()
+        for child in (*self.sliders.values(), self.readout, self.image):
+            child.close()
+
+    def _repr_mimebundle_(self, include=None, exclude=None):
+        data = self.widget._repr_mimebundle_()
+        data["text/plain"] = _TEXT
+        data["image/png"] = base64.b64encode(self._png).decode("ascii")
+        return data
+
+
+def _check_value(func: str, name: str, value) -> None:
+    label, lo, hi, *_ = SLIDERS[name]
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{func}: {name} must be a number; got {type(value).__name__}")
+    if not math.isfinite(value) or not lo <= value <= hi:
+        raise ValueError(f"{func}: {name} ({label}) must be from {lo:g} to {hi:g}; got {value!r}")

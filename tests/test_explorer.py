@@ -1,0 +1,177 @@
+"""rotkin.explorer: the sliders redraw the figure, fast and deterministically, and the
+notebook stores a stable output for it (tests/notebook_tools.drop_live_widgets)."""
+
+from __future__ import annotations
+
+import base64
+import math
+import time
+
+import nbformat
+import numpy as np
+import pytest
+
+import rotkin
+from notebook_tools import WIDGET_VIEW, drop_live_widgets
+from rotkin import explorer
+
+
+@pytest.fixture
+def ex():
+    """A fresh explorer, for tests that move it."""
+    made = explorer.Explorer()
+    yield made
+    made.close()
+
+
+@pytest.fixture(scope="module")
+def still():
+    """One explorer for the tests that only look (making one takes a few tenths of a second)."""
+    made = explorer.Explorer()
+    yield made
+    made.close()
+
+
+def test_first_frame_is_the_note_with_the_exact_a_B(still):
+    s = still.scene
+    assert np.allclose(s.r_AB, explorer.NOTE_R_AB) and np.allclose(s.v_rel, explorer.NOTE_V_REL)
+    assert math.isclose(s.turn_rate, 5 * math.pi / 180)
+    assert math.isclose(s.a_B[1], 15 * 5 * math.pi / 180)
+    expected = rotkin.acceleration_terms(s.r_AB, s.v_rel, s.a_rel, [0, 0, s.turn_rate], None, s.a_B)
+    assert all(np.array_equal(still.scene.terms[n], expected[n]) for n in rotkin.TERM_NAMES)
+    assert {name: slider.value for name, slider in still.sliders.items()} == {
+        name: spec[4] for name, spec in explorer.SLIDERS.items()
+    }
+
+
+def test_a_slider_change_redraws(ex):
+    png, readout = ex.image.value, ex.readout.value
+    coriolis = ex.scene.terms["coriolis"].copy()
+    ex.sliders["v_rel_scale"].value = 2.0
+    assert ex.image.value != png and ex.image.value[:4] == b"\x89PNG"
+    assert ex.readout.value != readout and "18.82" in ex.readout.value
+    assert np.allclose(ex.scene.terms["coriolis"], 2 * coriolis)  # Coriolis grows with v_rel
+
+
+def test_each_slider_moves_its_own_quantity(ex):
+    base = ex.scene
+    ex.sliders["speed"].value = 30.0  # the boat's speed: v_B and a_B only
+    assert np.allclose(ex.scene.a_B, 2 * base.a_B)
+    assert np.array_equal(ex.scene.terms["coriolis"], base.terms["coriolis"])
+    ex.sliders["turn_rate_deg"].value = -5.0  # turning right flips the Coriolis term
+    assert np.allclose(ex.scene.terms["coriolis"], -base.terms["coriolis"])
+    ex.sliders["turn_rate_deg"].value = 0.0
+    for name in ("origin", "coriolis", "centripetal"):
+        assert not ex.scene.terms[name].any()
+    assert not ex.view.circle.get_visible()
+
+
+def test_frames_are_deterministic_and_blitting_is_faithful(ex):
+    first = ex.frame_png()
+    twin = explorer.Explorer()
+    assert twin.frame_png() == first  # the same values give the same bytes
+    twin.close()
+    ex.update(v_rel_scale=1.2, turn_rate_deg=6.0)  # within the bars' first scale
+    assert ex.frame_png() != first
+    ex.update(v_rel_scale=1.0, turn_rate_deg=5.0)
+    assert ex.frame_png() == first  # the restored background leaves no trace
+
+
+def test_a_change_redraws_only_the_moving_artists(ex, monkeypatch):
+    full_draws = []
+    canvas = ex.figure.canvas
+    original = canvas.draw
+    monkeypatch.setattr(canvas, "draw", lambda: full_draws.append(1) or original())
+    counts = [len(ax.get_children()) for ax in ex.figure.axes]
+    times = []
+    for value in np.linspace(0.2, 1.3, 12):
+        start = time.perf_counter()
+        ex.sliders["v_rel_scale"].value = float(value)
+        times.append(time.perf_counter() - start)
+    assert full_draws == []  # blitting: no full redraw while the bars' scale holds
+    # The target is 100 ms per change on a 2-core machine, where the median is typically
+    # 20-30 ms; the bound is loose so a busy machine passes, and a return to full redraws
+    # (several hundred ms each) would not.
+    assert np.median(times) < 0.25
+    assert [len(ax.get_children()) for ax in ex.figure.axes] == counts  # no new artists
+    ex.update(v_rel_scale=2.0, turn_rate_deg=10.0)  # the bars outgrow their scale
+    assert full_draws == [1]
+
+
+def test_update_sets_the_sliders_and_redraws_once(ex, monkeypatch):
+    calls = []
+    original = ex._render
+    monkeypatch.setattr(ex, "_render", lambda: calls.append(1) or original())
+    ex.update(turn_rate_deg=2.5, speed=10.0, v_rel_scale=0.5)
+    assert calls == [1]
+    assert [ex.sliders[n].value for n in ("turn_rate_deg", "speed", "v_rel_scale")] == [
+        2.5,
+        10.0,
+        0.5,
+    ]
+    assert math.isclose(ex.scene.turn_rate, math.radians(2.5))
+
+
+@pytest.mark.parametrize(
+    ("values", "error", "words"),
+    [
+        ({"omega": 3.0}, TypeError, "omega"),
+        ({"speed": "fast"}, TypeError, "speed"),
+        ({"speed": True}, TypeError, "speed"),
+        ({"turn_rate_deg": float("nan")}, ValueError, "turn_rate_deg"),
+        ({"turn_rate_deg": 45.0}, ValueError, "from -10 to 10"),
+        ({"v_rel_scale": -1.0}, ValueError, "v_rel_scale"),
+    ],
+)
+def test_bad_values_are_refused(still, values, error, words):
+    with pytest.raises(error, match=words):
+        still.update(**values)
+    if "omega" not in values:
+        with pytest.raises(error, match=words):
+            explorer.Explorer(**values)
+
+
+def test_bad_dpi_is_refused():
+    with pytest.raises(ValueError, match="dpi"):
+        explorer.Explorer(dpi=0)
+
+
+def test_dom_classes_for_the_browser_test(still):
+    assert "rotkin-explorer" in still.widget._dom_classes
+    assert "rotkin-explorer-figure" in still.image._dom_classes
+    assert "rotkin-explorer-readout" in still.readout._dom_classes
+    for name, spec in explorer.SLIDERS.items():
+        assert spec[5] in still.sliders[name]._dom_classes
+    assert list(still.widget.children) == [*still.sliders.values(), still.readout, still.image]
+
+
+def test_display_bundle_is_stable(still):
+    bundle = still._repr_mimebundle_()
+    assert bundle[WIDGET_VIEW]["model_id"] == still.widget.model_id
+    assert base64.b64decode(bundle["image/png"]) == still.frame_png()
+    assert bundle["text/plain"].startswith("Explorer:") and "0x" not in bundle["text/plain"]
+    twin = explorer.Explorer()
+    assert twin._repr_mimebundle_()["text/plain"] == bundle["text/plain"]
+    assert twin._repr_mimebundle_()["image/png"] == bundle["image/png"]
+    twin.close()
+
+
+def test_drop_live_widgets_keeps_the_still_frame():
+    nb = nbformat.v4.new_notebook()
+    cell = nbformat.v4.new_code_cell("explorer.Explorer()")
+    cell.outputs = [
+        nbformat.v4.new_output(
+            "execute_result",
+            data={
+                "text/plain": "Explorer: ...",
+                "image/png": "iVBORw0KGgo=",
+                WIDGET_VIEW: {"version_major": 2, "version_minor": 0, "model_id": "1f2e"},
+            },
+            execution_count=1,
+        )
+    ]
+    nb.cells.append(cell)
+    nb.metadata["widgets"] = {"application/vnd.jupyter.widget-state+json": {"state": {}}}
+    drop_live_widgets(nb)
+    assert "widgets" not in nb.metadata
+    assert set(nb.cells[0].outputs[0].data) == {"text/plain", "image/png"}
