@@ -1,0 +1,294 @@
+"""The notebooks in the real interface: JupyterLab, driven in Debian's Chromium by Playwright.
+
+nbval proves each notebook computes what it stores; this proves a class sees it: in
+JupyterLab, "Run All Cells" leaves no error on screen, the math is typeset by MathJax (no
+raw `$`), the figures are drawn, the explorer's sliders redraw its figure, and the
+presenter's mode (RISE) shows the slides with their math. All offline: the browser may reach
+only the loopback server, and every outside request it attempts is reported.
+
+The browser is the system's Chromium (`/usr/bin/chromium`), never a downloaded one. Where it
+is absent the test skips and says how to install it; with the environment variable CI set
+it fails instead, so that CI cannot pass by skipping.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import time
+from pathlib import Path
+
+import nbformat
+import pytest
+
+from browser.lab import (
+    CHROMIUM,
+    CHROMIUM_ARGS,
+    Lab,
+    clear_all_outputs,
+    descendants,
+    open_notebook,
+    page_report,
+    run_all_cells,
+    stop_processes,
+    wait_for_math,
+    wait_idle,
+)
+from notebook_tools import ROOT
+
+pytestmark = pytest.mark.browser
+
+NOTEBOOKS = ROOT / "notebooks"
+START = "00_start_here.ipynb"
+BOAT = "05_boat_and_helicopter.ipynb"
+#: a code cell that builds the explorer (rotkin.explorer wraps ipywidgets)
+EXPLORER = re.compile(r"\bipywidgets\b|\bexplorer\.Explorer\(")
+
+#: outside addresses a page may try (and fail) to reach: the RISE slide theme's web fonts,
+#: for which the browser falls back to its own fonts
+ALLOWED_OUTSIDE = re.compile(r"^https://fonts\.googleapis\.com/")
+
+INSTALL_HINT = (
+    "Debian's Chromium is not installed at /usr/bin/chromium; install it with "
+    "`apt-get install chromium` (as root) and run the tests again"
+)
+
+
+def unavailable(reason: str) -> None:
+    if os.environ.get("CI"):
+        pytest.fail(f"{reason} (CI is set: the browser test must run here, not skip)")
+    pytest.skip(reason)
+
+
+def stored(name: str) -> nbformat.NotebookNode:
+    path = NOTEBOOKS / name
+    if not path.exists():
+        pytest.skip(f"notebooks/{name} does not exist yet")
+    return nbformat.read(path, as_version=4)
+
+
+def math_in(nb: nbformat.NotebookNode) -> int:
+    """How many `$…$` and `$$…$$` formulas the notebook's markdown holds (code excluded)."""
+    count = 0
+    for cell in nb.cells:
+        if cell.cell_type != "markdown":
+            continue
+        text = re.sub(r"```.*?```|`[^`\n]*`", "", cell.source, flags=re.DOTALL)
+        count += len(re.findall(r"\$\$.+?\$\$", text, flags=re.DOTALL))
+        text = re.sub(r"\$\$.+?\$\$", "", text, flags=re.DOTALL)
+        count += len(re.findall(r"(?<!\\)\$[^$\n]+?(?<!\\)\$", text))
+    return count
+
+
+def pngs_in(nb: nbformat.NotebookNode) -> int:
+    return sum(
+        "image/png" in out.get("data", {})
+        for cell in nb.cells
+        if cell.cell_type == "code"
+        for out in cell.outputs
+    )
+
+
+@pytest.fixture(scope="module")
+def lab(tmp_path_factory):
+    if not CHROMIUM.exists():
+        unavailable(INSTALL_HINT)
+    server = Lab(NOTEBOOKS, tmp_path_factory.mktemp("browser"))
+    try:
+        server.start()
+        yield server
+    finally:
+        stuck = server.stop()
+        assert not stuck, f"JupyterLab processes would not stop: {stuck}"
+
+
+@pytest.fixture(scope="module")
+def screenshots(lab) -> Path:
+    path = lab.workdir / "screenshots"
+    path.mkdir()
+    return path
+
+
+@pytest.fixture(scope="module")
+def browser(lab):
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError:
+        unavailable("Playwright is not installed: pip install -r environment.txt")
+    before = set(descendants(os.getpid()))
+    playwright = sync_playwright().start()
+    ours: dict[int, str] = {}
+    try:
+        chromium = playwright.chromium.launch(
+            executable_path=str(CHROMIUM), args=CHROMIUM_ARGS, env=lab.env(), headless=True
+        )
+        yield chromium
+    finally:
+        # Playwright's driver and Chromium's processes: everything below this process that
+        # the browser fixture started, apart from JupyterLab's tree
+        server = {lab.proc.pid, *descendants(lab.proc.pid)} if lab.proc else set()
+        ours = {p: s for p, s in descendants(os.getpid()).items() if p not in before | server}
+        try:
+            if "chromium" in locals():
+                chromium.close()
+        finally:
+            playwright.stop()
+            stuck = stop_processes(ours)
+        assert not stuck, f"browser processes would not stop: {stuck}"
+
+
+class Session:
+    """One browser context on the test server, its pages, and the outside requests tried."""
+
+    def __init__(self, context, lab: Lab):
+        self.context, self.lab = context, lab
+        self.outside: list[str] = []
+        self.pages: dict[str, object] = {}
+        self.console_errors: dict[str, list[str]] = {}
+        context.on("request", self._note)
+
+    def _note(self, request) -> None:
+        if not request.url.startswith((self.lab.url, "data:", "blob:", "about:")):
+            self.outside.append(request.url)
+
+    def new_page(self, name: str):
+        page = self.context.new_page()
+        errors = self.console_errors.setdefault(name, [])
+        page.on("console", lambda m: errors.append(m.text[:300]) if m.type == "error" else None)
+        page.on("pageerror", lambda e: errors.append(str(e)[:300]))
+        return page
+
+    def forbidden_outside(self) -> list[str]:
+        return [u for u in self.outside if not ALLOWED_OUTSIDE.match(u)]
+
+    def ran(self, name: str):
+        """The notebook opened in JupyterLab with all its cells run (once per module)."""
+        if name not in self.pages:
+            stored(name)
+            page = self.new_page(name)
+            open_notebook(page, self.lab, name)
+            clear_all_outputs(page)
+            run_all_cells(page)
+            self.pages[name] = page
+        return self.pages[name]
+
+
+@pytest.fixture(scope="module")
+def session(browser, lab):
+    context = browser.new_context(viewport={"width": 1400, "height": 1000})
+    try:
+        yield Session(context, lab)
+    finally:
+        context.close()
+
+
+@pytest.mark.parametrize("name", [START, BOAT])
+def test_run_all_cells_in_jupyterlab(session, screenshots, name):
+    nb = stored(name)
+    page = session.ran(name)
+    formulas = math_in(nb)
+    wait_for_math(page, formulas)
+    shot = screenshots / f"{Path(name).stem}.png"
+    page.screenshot(path=shot, full_page=True)
+    seen = page_report(page)
+    where = f"(see {shot})"
+
+    code = [c for c in nb.cells if c.cell_type == "code" and c.source.strip()]
+    assert not seen["errors"], f"a cell shows an error or stderr {where}: {seen['errors']}"
+    assert not seen["widgetErrors"], f"a widget did not display {where}: {seen['widgetErrors']}"
+    assert not seen["dialogs"], f"a dialog is open {where}: {seen['dialogs']}"
+    ran = seen["prompts"] == [f"[{i}]:" for i in range(1, len(code) + 1)]
+    assert ran, f"not every code cell ran, in order {where}: {seen['prompts']}"
+
+    assert not seen["mathErrors"], f"MathJax could not typeset a formula {where}"
+    assert formulas > 0 and seen["mathjax"] >= formulas, (
+        f"{seen['mathjax']} typeset formulas for {formulas} in the markdown {where}"
+    )
+    raw = [t.strip()[:200] for t in seen["markdownText"] if "$" in t]
+    assert not raw, f"raw math left in rendered markdown {where}: {raw}"
+
+    figures = pngs_in(nb)
+    assert figures > 0 or name == START, f"notebooks/{name} stores no figure"
+    assert seen["pngs"] >= figures, f"{seen['pngs']} figures drawn for {figures} stored {where}"
+    assert not session.console_errors[name], f"the page logged errors: {session.console_errors}"
+    assert not session.forbidden_outside(), f"requests left the machine: {session.outside}"
+
+
+def test_explorer_sliders_redraw(session, screenshots):
+    """Each slider of notebook 05's explorer, moved one step, redraws the explorer's figure."""
+    nb = stored(BOAT)
+    if not any(EXPLORER.search(c.source) for c in nb.cells if c.cell_type == "code"):
+        pytest.skip(f"notebooks/{BOAT} has no explorer yet (no cell uses ipywidgets)")
+    page = session.ran(BOAT)
+    sliders = page.locator(".jp-Notebook .widget-slider")
+    assert sliders.count() >= 1, "the explorer shows no slider"
+    for i in range(sliders.count()):
+        slider = sliders.nth(i)
+        slider.scroll_into_view_if_needed()
+        name = (slider.locator(".widget-label").first.text_content() or f"slider {i}").strip()
+        cell = slider.locator("xpath=ancestor::div[contains(@class, 'jp-CodeCell')]")
+        figure = cell.locator(".jupyter-widgets img")
+        before = figure.first.get_attribute("src")
+        readout = slider.locator(".widget-readout")
+        value = readout.text_content()
+        slider.locator(".noUi-handle").first.focus()
+        for key in ("ArrowRight", "ArrowLeft"):  # one step up, or down if at its maximum
+            page.keyboard.press(key)
+            if poll(page, 2, lambda r=readout, v=value: r.text_content() != v):
+                break
+        assert readout.text_content() != value, f"{name}: the slider did not move"
+        redrawn = poll(page, 20, lambda f=figure, b=before: new_png(f, b))
+        page.screenshot(path=screenshots / f"explorer_{i}.png")
+        assert redrawn, f"{name}: moving it from {value} did not redraw the figure"
+        wait_idle(page, 30_000)
+    seen = page_report(page)
+    assert not seen["errors"], f"the explorer shows an error: {seen['errors']}"
+    assert not session.console_errors[BOAT], f"the page logged errors: {session.console_errors}"
+
+
+def new_png(figure, before: str | None) -> bool:
+    """Whether the figure now shows a PNG other than ``before``."""
+    if not figure.count():  # between clearing the output and drawing again
+        return False
+    src = figure.first.get_attribute("src") or ""
+    return src != before and src.startswith(("data:image/png;base64,", "blob:"))
+
+
+def poll(page, seconds: float, condition) -> bool:
+    """Whether ``condition()`` comes true within ``seconds``."""
+    deadline = time.monotonic() + seconds
+    while not condition():
+        if time.monotonic() > deadline:
+            return False
+        page.wait_for_timeout(100)
+    return True
+
+
+def test_presenter_mode_shows_slides_with_math(session, screenshots):
+    """RISE's slideshow view of the start notebook: one slide per slide cell, typeset math,
+    the next slide on a key press, and nothing fetched from outside."""
+    nb = stored(START)
+    slide_cells = sum(
+        c.metadata.get("slideshow", {}).get("slide_type") == "slide" for c in nb.cells
+    )
+    page = session.new_page("rise")
+    try:
+        page.goto(f"{session.lab.url}/rise/{START}?token={session.lab.token}")
+        present = page.locator(".reveal .slides > section.present")
+        present.wait_for(timeout=60_000)
+        page.locator(".reveal .slides mjx-container").first.wait_for(timeout=20_000)
+        page.screenshot(path=screenshots / "rise_first_slide.png")
+        shown = page.locator(".reveal .slides > section").count()
+        assert shown == slide_cells, f"{shown} slides shown for {slide_cells} slide cells"
+        bad_math = '.reveal mjx-merror, .reveal mjx-mtext[style*="color: red"]'
+        assert page.locator(bad_math).count() == 0, "MathJax could not typeset a formula"
+        page.keyboard.press("ArrowRight")
+        page.wait_for_function(
+            "() => [...document.querySelectorAll('.reveal .slides > section')]"
+            ".findIndex(s => s.classList.contains('present')) === 1"
+        )
+        page.wait_for_timeout(1500)  # let the slide transition finish before the picture
+        page.screenshot(path=screenshots / "rise_second_slide.png")
+        assert not session.forbidden_outside(), f"requests left the machine: {session.outside}"
+    finally:
+        page.close()
