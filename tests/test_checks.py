@@ -11,11 +11,16 @@ from __future__ import annotations
 import math
 import re
 
+import nbformat
 import numpy as np
 import pytest
 import sympy as sp
 
+from notebook_tools import NOTEBOOKS
 from rotkin import checks, rotation_matrix
+
+EXERCISE_NB = NOTEBOOKS / "06_exercises.ipynb"
+SOLUTIONS_NB = NOTEBOOKS / "solutions" / "06_exercises_solutions.ipynb"
 
 deg = math.pi / 180
 rpm = 2 * math.pi / 60
@@ -454,3 +459,50 @@ def test_no_verdict_gives_the_expected_number_away(number):
             for text in {f"{value:.3g}", f"{value:.2f}", f"{abs(value):.3g}"}:
                 if re.search(r"\d", text) and len(text.strip("-0.")) >= 2:
                     assert text not in message, (answer, text)
+
+
+# ----------------------------------------------------------------------------- the notebooks
+
+
+def cells(path):
+    return nbformat.read(path, as_version=4).cells
+
+
+def tagged(path, prefix):
+    return [c.source for c in cells(path) if c.source.startswith(prefix)]
+
+
+def test_both_notebooks_state_the_same_exercises_with_the_same_givens():
+    for prefix in ("## Exercise", "# givens"):
+        assert tagged(EXERCISE_NB, prefix) == tagged(SOLUTIONS_NB, prefix), prefix
+    titles = tagged(EXERCISE_NB, "## Exercise")
+    assert [int(re.match(r"## Exercise (\d+)", t).group(1)) for t in titles] == list(
+        checks.EXERCISES
+    )
+
+
+def check_outputs(path):
+    found = {}
+    for cell in cells(path):
+        m = re.fullmatch(r"checks\.exercise_(\d+)\(answer_\1\)", cell.source.strip())
+        if m:
+            found[int(m.group(1))] = "".join(
+                o.get("data", {}).get("text/plain", "") for o in cell.outputs
+            )
+    return found
+
+
+def test_the_exercise_notebook_ships_blank_and_reveals_nothing():
+    answers = [c.source for c in cells(EXERCISE_NB) if c.source.startswith("answer_")]
+    assert answers == [f"answer_{n} = None  # your answer here" for n in checks.EXERCISES]
+    outputs = check_outputs(EXERCISE_NB)
+    assert sorted(outputs) == list(checks.EXERCISES)
+    for number, text in outputs.items():
+        assert text.startswith(f"Exercise {number}: not answered yet."), text
+
+
+def test_the_solutions_notebook_gets_every_check_correct():
+    outputs = check_outputs(SOLUTIONS_NB)
+    assert sorted(outputs) == list(checks.EXERCISES)
+    for number, text in outputs.items():
+        assert text.startswith(f"Exercise {number}: correct ✓"), text
