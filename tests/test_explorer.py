@@ -45,10 +45,12 @@ def test_first_frame_is_the_note_with_the_exact_a_B(still):
 
 
 def test_a_slider_change_redraws(ex):
-    png, readout = ex.image.value, ex.readout.value
+    png, readout = ex.frame_png(), ex.readout.value
     coriolis = ex.scene.terms["coriolis"].copy()
     ex.sliders["v_rel_scale"].value = 2.0
-    assert ex.image.value != png and ex.image.value[:4] == b"\x89PNG"
+    assert ex.frame_png() != png and ex.frame_png()[:4] == b"\x89PNG"
+    (shown,) = ex.output.outputs  # the Output widget holds the new frame, and only it
+    assert base64.b64decode(shown["data"]["image/png"]) == ex.frame_png()
     assert ex.readout.value != readout and "18.82" in ex.readout.value
     assert np.allclose(ex.scene.terms["coriolis"], 2 * coriolis)  # Coriolis grows with v_rel
 
@@ -138,11 +140,11 @@ def test_bad_dpi_is_refused():
 
 def test_dom_classes_for_the_browser_test(still):
     assert "rotkin-explorer" in still.widget._dom_classes
-    assert "rotkin-explorer-figure" in still.image._dom_classes
+    assert "rotkin-explorer-figure" in still.output._dom_classes
     assert "rotkin-explorer-readout" in still.readout._dom_classes
     for name, spec in explorer.SLIDERS.items():
         assert spec[5] in still.sliders[name]._dom_classes
-    assert list(still.widget.children) == [*still.sliders.values(), still.readout, still.image]
+    assert list(still.widget.children) == [*still.sliders.values(), still.readout, still.output]
 
 
 def test_display_bundle_is_stable(still):

@@ -14,9 +14,10 @@ How it is built, for whoever drives it (a browser test, a benchmark):
 * ``Explorer().widget`` is an ``ipywidgets.VBox`` with the DOM class ``rotkin-explorer``
   holding three ``FloatSlider`` (classes ``rotkin-explorer-turn-rate``,
   ``rotkin-explorer-speed``, ``rotkin-explorer-v-rel``), an ``HTML`` read-out (class
-  ``rotkin-explorer-readout``: the current values and |2 omega x v_rel|) and an ``Image``
-  (an ``<img>`` with class ``rotkin-explorer-figure``) whose PNG is replaced on every
-  change: its ``src`` (a new blob URL) changes each time the figure is redrawn.
+  ``rotkin-explorer-readout``: the current values and |2 omega x v_rel|) and an ``Output``
+  widget (class ``rotkin-explorer-figure``; in JupyterLab ``.widget-output``) holding one
+  PNG, replaced at every change: its ``<img>`` gets a new ``src``
+  (``data:image/png;base64,...``) each time the figure is redrawn.
 * The figure is a matplotlib ``Figure`` outside pyplot, drawn with Agg; a change moves the
   existing artists and renders one PNG (no new figure), a few tens of milliseconds.
 * Displaying an ``Explorer`` gives one output holding the live widget, a PNG of the current
@@ -141,9 +142,9 @@ class Explorer:
             self.sliders[name] = slider
         self.readout = widgets.HTML()
         self.readout.add_class("rotkin-explorer-readout")
-        self.image = widgets.Image(format="png")
-        self.image.add_class("rotkin-explorer-figure")
-        self.widget = widgets.VBox([*self.sliders.values(), self.readout, self.image])
+        self.output = widgets.Output()
+        self.output.add_class("rotkin-explorer-figure")
+        self.widget = widgets.VBox([*self.sliders.values(), self.readout, self.output])
         self.widget.add_class("rotkin-explorer")
         self._redraw()
 
@@ -193,7 +194,15 @@ class Explorer:
         if self._ax_bars.get_xlim() != limits:  # the bars' scale grew: a new background
             self._background = None
         self._png = self._render()
-        self.image.value = self._png
+        # the Output widget's content is replaced, not appended to: one PNG, the newest
+        self.output.outputs = (
+            {
+                "output_type": "display_data",
+                "data": {"image/png": base64.b64encode(self._png).decode("ascii"),
+                         "text/plain": "<the explorer's figure>"},
+                "metadata": {},
+            },
+        )  # fmt: skip
         self.readout.value = self._readout()
 
     def _render(self) -> bytes:
@@ -230,7 +239,7 @@ class Explorer:
     def close(self) -> None:
         """Close the widgets (the figure is not managed by pyplot and needs no closing)."""
         self.widget.close()
-        for child in (*self.sliders.values(), self.readout, self.image):
+        for child in (*self.sliders.values(), self.readout, self.output):
             child.close()
 
     def _repr_mimebundle_(self, include=None, exclude=None):
