@@ -84,8 +84,8 @@ def wall_time(path: Path) -> float:
     return time.perf_counter() - start
 
 
-def slowest_cell(path: Path) -> tuple[float, str]:
-    """The slowest code cell of one run (kernel-side times from nbclient's record_timing)."""
+def cell_times(path: Path) -> list[tuple[float, str]]:
+    """Each code cell's time in one run, slowest first (kernel-side, nbclient's record_timing)."""
     from nbclient import NotebookClient
 
     nb = nbformat.read(path, as_version=4)
@@ -106,7 +106,7 @@ def slowest_cell(path: Path) -> tuple[float, str]:
             )
             first = cell.source.strip().splitlines()[0][:40].replace("|", "\\|")
             times.append(((end - start).total_seconds(), f"[{cell.execution_count}] `{first}`"))
-    return max(times)
+    return sorted(times, reverse=True)
 
 
 def bench_notebooks(repeats: int, summary: list) -> str:
@@ -132,15 +132,19 @@ def bench_notebooks(repeats: int, summary: list) -> str:
                     failed[path] = f"failed: {type(err).__name__}"
         floor_s = statistics.median(floors)
         rows = [[f"floor (imports only, {len(floors)} runs)", f"{floor_s:.2f}", "1.00", "", ""]]
-        total, worst = 0.0, (0.0, "")
+        total, worst, profile = 0.0, (0.0, ""), []
         for path in paths:
             name = str(path.relative_to(copy))
             if path in failed:
                 rows.append([f"`{name}`", failed[path], "", "", ""])
                 continue
             log(f"timing the cells of {path.name}")
-            cell_s, cell = slowest_cell(path)
+            cells = cell_times(path)
+            cell_s, cell = cells[0]
             worst = max(worst, (cell_s, f"{name} {cell}"))
+            in_cells = sum(seconds for seconds, _ in cells)
+            top = ", ".join(f"{c} {seconds:.2f} s" for seconds, c in cells[:3])
+            profile.append(f"- `{name}`: {in_cells:.2f} s in cells; slowest {top}")
             median = statistics.median(times[path])
             total += median
             rows.append(
@@ -159,7 +163,8 @@ def bench_notebooks(repeats: int, summary: list) -> str:
     )
     summary.append(["notebooks: slowest cell", "≤ 2 s", f"{worst[0]:.2f} s", met(worst[0] <= 2)])
     header = ["notebook", f"median s ({repeats} runs)", "× floor", "slowest cell (1 run)", "s"]
-    return table(header, rows) + "\n\nSlowest cell of the set: " + worst[1]
+    where = "\n".join(["Where the time goes (one run with cell timing):", *profile])
+    return table(header, rows) + f"\n\nSlowest cell of the set: {worst[1]}.\n\n{where}"
 
 
 # ------------------------------------------------------------------------------ pytest
@@ -192,8 +197,8 @@ def bench_pytest(summary: list) -> None:
 def bench_explorer(repeats: int, summary: list) -> None:
     """Move each slider of rotkin.explorer.Explorer headlessly (Agg) and time the redraw.
 
-    Setting a slider's value runs its observer at once, which re-renders the figure and
-    replaces the PNG of the explorer's Image widget (see the module's docstring).
+    Setting a slider's value runs its observer at once, which re-renders the figure into a
+    new PNG (``frame_png()``) and shows it (see the module's docstring).
     """
     import matplotlib
 
@@ -211,11 +216,11 @@ def bench_explorer(repeats: int, summary: list) -> None:
     for _ in range(repeats):
         for slider in explorer.sliders.values():
             for fraction in (0.1, 0.3, 0.5, 0.7, 0.9, 0.6):
-                before = explorer.image.value
+                before = explorer.frame_png()
                 start = time.perf_counter()
                 slider.value = slider.min + fraction * (slider.max - slider.min)
                 times.append(time.perf_counter() - start)
-                assert explorer.image.value != before, "a slider change did not redraw"
+                assert explorer.frame_png() != before, "a slider change did not redraw"
     explorer.close()
     ms, worst = 1000 * statistics.median(times), 1000 * max(times)
     label[0] += f" ({len(times)} changes, PNG render included)"
@@ -236,12 +241,63 @@ def best_time(func, repeats: int) -> float:
 
 
 def peak_mb(func) -> float:
-    """Peak memory the call allocates (its output included), by tracemalloc."""
+    """Peak memory the call allocates through Python and numpy (its output included)."""
     tracemalloc.start()
     func()
     peak = tracemalloc.get_traced_memory()[1]
     tracemalloc.stop()
     return peak / 1e6
+
+
+def batch(op: str, n: int) -> tuple:
+    """The inputs of a batch operation: random, the same for rotkin, scipy and the loop."""
+    rng = np.random.default_rng(n)
+    if op.endswith("acceleration"):  # r, v_rel, a_rel, omega, alpha, a_B: one per point
+        return tuple(rng.normal(size=(n, 3)) for _ in range(6))
+    return rng.normal(size=(n, 3)), rng.uniform(-np.pi, np.pi, n)  # axes of any length
+
+
+def operation(op: str):
+    import rotkin
+
+    if op == "scipy_rotation":  # from the same inputs as rotkin: an axis, an angle
+        from scipy.spatial.transform import Rotation
+
+        def scipy_rotation(axes, angles):
+            unit = axes / np.linalg.norm(axes, axis=-1, keepdims=True)
+            return Rotation.from_rotvec(unit * angles[:, None]).as_matrix()
+
+        return scipy_rotation
+    return {"rotation": rotkin.rotation_matrix, "acceleration": rotkin.absolute_acceleration}[op]
+
+
+def peak_rss_mb(op: str, n: int) -> str:
+    """Growth of the peak resident memory over one call, in a fresh process (this script
+    with --peak-rss): it sees what compiled code allocates too, which tracemalloc does not."""
+    result = subprocess.run(
+        [sys.executable, __file__, "--peak-rss", op, str(n)], capture_output=True, text=True
+    )
+    return f"{float(result.stdout):.0f}" if result.returncode == 0 else "—"
+
+
+def peak_resident_mb() -> float:
+    """This process's peak resident memory: VmHWM on Linux (ru_maxrss there would include
+    the parent's, inherited over fork), else ru_maxrss (not on Windows: the table shows —)."""
+    status = Path("/proc/self/status")
+    if status.exists():
+        line = next(x for x in status.read_text().splitlines() if x.startswith("VmHWM:"))
+        return int(line.split()[1]) / 1024
+    import resource
+
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    return peak / 2**20 if sys.platform == "darwin" else peak / 1024  # bytes there, KiB
+
+
+def print_peak_rss(op: str, n: int) -> None:
+    func, args = operation(op), batch(op, n)
+    before = peak_resident_mb()
+    func(*args)
+    print(peak_resident_mb() - before)
 
 
 def loop_rotation(axes, angles):
@@ -276,32 +332,28 @@ def loop_acceleration(r, v_rel, a_rel, omega, alpha, a_B):
     return out
 
 
-def loop_time(loop, args, loop_n: int, n: int, repeats: int) -> str:
+def loop_time(loop, args: tuple, loop_n: int, n: int, repeats: int) -> str:
     subset = [a[:loop_n].tolist() for a in args]  # plain lists in, conversion not timed
     per_item = best_time(lambda: loop(*subset), repeats) / loop_n
     return f"{1e6 * per_item:.2f} µs/item → {per_item * n:.1f} s"
 
 
-def rotation_row(n: int, repeats: int, loop_n: int, summary: list) -> list:
-    import rotkin
-
-    rng = np.random.default_rng(n)
-    axes, angles = rng.normal(size=(n, 3)), rng.uniform(-np.pi, np.pi, n)
-    ours = best_time(lambda: rotkin.rotation_matrix(axes, angles), repeats)
-    row = [f"`rotation_matrix`, {n:.0e} axis–angle pairs", f"{1e3 * ours:.0f} ms"]
-    row.append(f"{peak_mb(lambda: rotkin.rotation_matrix(axes, angles)):.0f}")
-    row.append(loop_time(loop_rotation, (axes, angles), loop_n, n, repeats))
+def batch_row(op: str, n: int, repeats: int, loop_n: int, loop, summary: list) -> list:
+    args, func = batch(op, n), operation(op)
+    ours = best_time(lambda: func(*args), repeats)
+    row = [f"`{func.__name__}`, {n:.0e}", f"{1e3 * ours:.0f} ms"]
+    row.append(f"{peak_mb(lambda: func(*args)):.0f} / {peak_rss_mb(op, n)}")
+    row.append(loop_time(loop, args, loop_n, n, repeats))
+    if op != "rotation":
+        return row + ["no counterpart", "", ""]
     try:
-        from scipy.spatial.transform import Rotation
+        scipy_rotation = operation("scipy_rotation")
     except ImportError:
         return row + ["scipy not installed", "", ""]
+    from scipy.spatial.transform import Rotation
 
-    def scipy_rotation():  # from the same inputs as rotkin: an axis of any length, an angle
-        unit = axes / np.linalg.norm(axes, axis=-1, keepdims=True)
-        return Rotation.from_rotvec(unit * angles[:, None]).as_matrix()
-
-    rotvec = axes / np.linalg.norm(axes, axis=-1, keepdims=True) * angles[:, None]
-    full = best_time(scipy_rotation, repeats)
+    rotvec = args[0] / np.linalg.norm(args[0], axis=-1, keepdims=True) * args[1][:, None]
+    full = best_time(lambda: scipy_rotation(*args), repeats)
     bare = best_time(lambda: Rotation.from_rotvec(rotvec).as_matrix(), repeats)
     summary.append(
         [
@@ -311,33 +363,26 @@ def rotation_row(n: int, repeats: int, loop_n: int, summary: list) -> list:
             met(ours / full <= 2),
         ]
     )
-    row += [f"{1e3 * full:.0f} ms ({1e3 * bare:.0f} ms)", f"{ours / full:.2f}×"]
-    return row + [f"{peak_mb(scipy_rotation):.0f}"]
-
-
-def acceleration_row(n: int, repeats: int, loop_n: int) -> list:
-    import rotkin
-
-    rng = np.random.default_rng(n)
-    args = [rng.normal(size=(n, 3)) for _ in range(6)]  # r, v_rel, a_rel, omega, alpha, a_B
-    ours = best_time(lambda: rotkin.absolute_acceleration(*args), repeats)
-    row = [f"`absolute_acceleration`, {n:.0e} points", f"{1e3 * ours:.0f} ms"]
-    row.append(f"{peak_mb(lambda: rotkin.absolute_acceleration(*args)):.0f}")
-    row.append(loop_time(loop_acceleration, args, loop_n, n, repeats))
-    return row + ["no counterpart", "", ""]
+    row += [f"{1e3 * full:.0f} ms ({1e3 * bare:.0f} ms)", peak_rss_mb("scipy_rotation", n)]
+    return row + [f"{ours / full:.2f}×"]
 
 
 def bench_batches(repeats: int, loop_n: int, summary: list) -> str:
     log("rotkin on batches")
-    rows = [rotation_row(n, repeats, loop_n, summary) for n in (10**5, 10**6)]
-    rows.append(acceleration_row(10**6, repeats, loop_n))
-    header = ["operation", f"rotkin (best of {repeats})", "rotkin peak MB"]
+    rows = [
+        batch_row("rotation", n, repeats, loop_n, loop_rotation, summary) for n in (10**5, 10**6)
+    ]
+    rows.append(batch_row("acceleration", 10**6, repeats, loop_n, loop_acceleration, summary))
+    header = ["operation, batch", f"rotkin (best of {repeats})", "rotkin peak MB (traced / RSS)"]
     header += [f"Python loop (over {loop_n:.0e}, extrapolated)", "scipy (`from_rotvec` alone)"]
-    header += ["rotkin / scipy", "scipy peak MB"]
+    header += ["scipy peak MB (RSS)", "rotkin / scipy"]
     note = (
-        "scipy's time includes building the rotation vector from the same axis and angle "
-        "rotkin gets; in brackets, `Rotation.from_rotvec(rotvec).as_matrix()` alone. Peak MB: "
-        "what the call allocates (tracemalloc), its output included. The Python loop uses "
+        "Axis–angle pairs for `rotation_matrix`, points for `absolute_acceleration` (all six "
+        "vectors per point). scipy's time includes building the rotation vector from the same "
+        "axis and angle rotkin gets; in brackets, `Rotation.from_rotvec(rotvec).as_matrix()` "
+        "alone. Peak MB: what one call allocates, its output included: traced by tracemalloc "
+        "(Python and numpy), and the growth of the peak resident memory in a fresh process "
+        "(scipy's compiled code allocates outside tracemalloc's view). The Python loop uses "
         "`math` on plain lists; its time per item is extrapolated to the full batch."
     )
     return table(header, rows) + "\n\n" + note
@@ -351,17 +396,30 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--repeats", type=int, default=5, help="runs of each notebook")
     parser.add_argument("--quick", action="store_true", help="1 run each, skip pytest")
     parser.add_argument("--skip-pytest", action="store_true", help="do not time pytest")
+    parser.add_argument("--peak-rss", nargs=2, metavar=("OP", "N"), help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
+    if args.peak_rss:
+        print_peak_rss(args.peak_rss[0], int(args.peak_rss[1]))
+        return 0
     repeats = 1 if args.quick else max(1, args.repeats)
     os.environ.update(KERNEL_ENV)
     warnings.filterwarnings("ignore", category=UserWarning, module="matplotlib")
 
     summary: list[list] = []
-    notebooks = bench_notebooks(repeats, summary)
+
+    def section(name, func, *func_args):  # a broken part is reported, the rest still runs
+        try:
+            return func(*func_args, summary)
+        except Exception as err:
+            summary.append([name, "", f"failed: {type(err).__name__}: {err}", "**no**"])
+            return f"{name}: failed ({type(err).__name__}: {err})"
+
+    notebooks = section("notebooks", bench_notebooks, repeats)
     if not (args.quick or args.skip_pytest):
-        bench_pytest(summary)
-    bench_explorer(repeats, summary)
-    batches = bench_batches(max(repeats, 3), 10**3 if args.quick else 10**4, summary)
+        section("pytest", bench_pytest)
+    section("explorer", bench_explorer, repeats)
+    loop_n = 10**3 if args.quick else 10**4
+    batches = section("batches", bench_batches, max(repeats, 3), loop_n)
 
     print(f"Machine: {machine()}.\n")
     print(table(["measure", "target", "measured", "met"], summary), end="\n\n")
