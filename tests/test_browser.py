@@ -264,31 +264,45 @@ def poll(page, seconds: float, condition) -> bool:
     return True
 
 
-def test_presenter_mode_shows_slides_with_math(session, screenshots):
-    """RISE's slideshow view of the start notebook: one slide per slide cell, typeset math,
-    the next slide on a key press, and nothing fetched from outside."""
-    nb = stored(START)
+@pytest.mark.parametrize("name", [START, BOAT])
+def test_presenter_mode_shows_slides_with_math(session, screenshots, name):
+    """RISE's slideshow view, as stored (nothing run): one slide per slide cell, the math
+    typeset, the stored figures shown, the next slide on a key press, nothing fetched from
+    outside. (The explorer's sliders need the JupyterLab view: RISE 0.43.1 does not load
+    the widget manager, jupyterlab-contrib/rise#119; the explorer shows its still frame.)"""
+    nb = stored(name)
     slide_cells = sum(
         c.metadata.get("slideshow", {}).get("slide_type") == "slide" for c in nb.cells
     )
-    page = session.new_page("rise")
+    stem = Path(name).stem
+    page = session.new_page(f"rise {name}")
     try:
-        page.goto(f"{session.lab.url}/rise/{START}?token={session.lab.token}")
-        present = page.locator(".reveal .slides > section.present")
-        present.wait_for(timeout=60_000)
-        page.locator(".reveal .slides mjx-container").first.wait_for(timeout=20_000)
-        page.screenshot(path=screenshots / "rise_first_slide.png")
+        page.goto(f"{session.lab.url}/rise/{name}?token={session.lab.token}")
+        page.locator(".reveal .slides > section.present").wait_for(timeout=60_000)
+        formulas = math_in(nb)
+        page.wait_for_function(
+            "(n) => document.querySelectorAll('.reveal .slides mjx-container').length >= n",
+            arg=formulas,
+            timeout=30_000,
+        )
+        page.screenshot(path=screenshots / f"rise_{stem}_1.png")
         shown = page.locator(".reveal .slides > section").count()
         assert shown == slide_cells, f"{shown} slides shown for {slide_cells} slide cells"
         bad_math = '.reveal mjx-merror, .reveal mjx-mtext[style*="color: red"]'
         assert page.locator(bad_math).count() == 0, "MathJax could not typeset a formula"
+        pictures = page.evaluate(
+            "() => [...document.querySelectorAll('.reveal .slides img')].filter(i =>"
+            " i.src.startsWith('data:image/png;base64,') && i.complete && i.naturalWidth > 0)"
+            ".length"
+        )
+        assert pictures >= pngs_in(nb), f"{pictures} figures shown for {pngs_in(nb)} stored"
         page.keyboard.press("ArrowRight")
         page.wait_for_function(
             "() => [...document.querySelectorAll('.reveal .slides > section')]"
             ".findIndex(s => s.classList.contains('present')) === 1"
         )
-        page.wait_for_timeout(1500)  # let the slide transition finish before the picture
-        page.screenshot(path=screenshots / "rise_second_slide.png")
+        page.wait_for_timeout(1000)  # let the slide transition finish before the picture
+        page.screenshot(path=screenshots / f"rise_{stem}_2.png")
         assert not session.forbidden_outside(), f"requests left the machine: {session.outside}"
     finally:
         page.close()
