@@ -2,8 +2,9 @@
 
 Small on purpose: what more than one notebook or exercise needs, nothing else.
 
-* rotation: :func:`skew`, :func:`vee`, :func:`rotation_matrix`, :func:`angular_velocity`,
-  and :func:`reduce_trig` (the exact, fast sin^2 + cos^2 = 1 reduction the checks use)
+* rotation: :func:`skew`, :func:`vee`, :func:`rotation_matrix`, :func:`angular_velocity`
+* exact checks: :func:`reduce_trig` (sin^2 + cos^2 = 1 and |e| = 1, exact and fast) and
+  :func:`exact_instant` (random exact instants for checking general cases)
 * motion: :func:`cross`, :func:`angular_acceleration`, :func:`absolute_velocity`,
   :func:`absolute_acceleration`, :func:`acceleration_terms`
 
@@ -11,6 +12,7 @@ Every function takes numpy input (float arrays, batches broadcast) or sympy inpu
 results) and refuses bad input with a ``ValueError`` or ``TypeError`` naming the argument.
 """
 
+from .exact import exact_instant, reduce_trig
 from .motion import (
     TERM_NAMES,
     absolute_acceleration,
@@ -19,7 +21,7 @@ from .motion import (
     angular_acceleration,
     cross,
 )
-from .rotation import angular_velocity, reduce_trig, rotation_matrix, skew, vee
+from .rotation import angular_velocity, rotation_matrix, skew, vee
 
 __all__ = [
     "skew",
@@ -27,6 +29,7 @@ __all__ = [
     "rotation_matrix",
     "angular_velocity",
     "reduce_trig",
+    "exact_instant",
     "cross",
     "angular_acceleration",
     "absolute_velocity",

@@ -18,8 +18,9 @@ from ._inputs import (
     symbolic_scalar,
     symbolic_vector,
 )
+from .exact import reduce_trig
 
-__all__ = ["skew", "vee", "rotation_matrix", "angular_velocity", "reduce_trig"]
+__all__ = ["skew", "vee", "rotation_matrix", "angular_velocity"]
 
 
 def skew(w):
@@ -211,37 +212,3 @@ def angular_velocity(R, t, *, simplify=True):
     if simplify:
         omega = omega.applyfunc(reduce_trig)
     return omega
-
-
-def reduce_trig(expr):
-    """Reduce a polynomial in sines and cosines with sin(x)^2 = 1 - cos(x)^2, exactly.
-
-    After this, each sin(x) appears at most to the first power, so two such polynomials are
-    equal exactly when their reductions are identical: a fast, exact zero test for rotation
-    algebra, where ``simplify`` or ``trigsimp`` can take minutes. Sums of angles are not
-    combined (sin(a)cos(b) + cos(a)sin(b) stays as it is). A sympy Matrix is reduced entry
-    by entry; parts that are not polynomial in a sine or cosine are left alone.
-
-    >>> import sympy as sp
-    >>> a, b = sp.symbols("a b")
-    >>> reduce_trig(sp.sin(a)**2 * sp.cos(b) + sp.cos(a)**2 * sp.cos(b))
-    cos(b)
-    >>> reduce_trig(sp.Matrix([sp.sin(a)**3 + sp.sin(a)*sp.cos(a)**2 - sp.sin(a)]))
-    Matrix([[0]])
-    """
-    if isinstance(expr, sp.MatrixBase):
-        return expr.applyfunc(reduce_trig)
-    if isinstance(expr, str) or not isinstance(expr, (sp.Basic, int, float)):
-        raise TypeError(f"reduce_trig: expr must be a sympy expression; got {expr!r}")
-    expr = sp.expand(sp.sympify(expr))
-    angles = sorted({f.args[0] for f in expr.atoms(sp.sin, sp.cos)}, key=sp.default_sort_key)
-    back = {}
-    for k, angle in enumerate(angles):
-        s, c = sp.Dummy(f"s{k}"), sp.Dummy(f"c{k}")
-        replaced = expr.xreplace({sp.sin(angle): s, sp.cos(angle): c})
-        try:
-            expr = sp.rem(replaced, s**2 + c**2 - 1, s)
-        except sp.PolynomialError:  # sin(x) under a root or in a denominator: leave it
-            expr = replaced
-        back[s], back[c] = sp.sin(angle), sp.cos(angle)
-    return sp.expand(expr).xreplace(back)

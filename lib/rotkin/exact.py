@@ -1,0 +1,110 @@
+"""Exact checks without ``simplify``: the trigonometric reduction and random exact instants.
+
+Blind ``simplify`` on 3D rotation expressions can take minutes. The notebooks instead prove an
+identity by reducing it with sin^2 + cos^2 = 1 (and |e| = 1) until nothing is left, or check a
+general case exactly at random rational instants, where every function of time and each of its
+derivatives is a random fraction and each angle's cosine and sine are a rational point on the
+unit circle, so that sin^2 + cos^2 = 1 still holds exactly.
+"""
+
+from __future__ import annotations
+
+import random
+
+import sympy as sp
+
+__all__ = ["reduce_trig", "exact_instant"]
+
+
+def reduce_trig(expr, unit_axis=None):
+    """Reduce a polynomial in sines and cosines with sin(x)^2 = 1 - cos(x)^2, exactly.
+
+    After this, each sin(x) appears at most to the first power, so two such polynomials are
+    equal exactly when their reductions are identical: a fast, exact zero test for rotation
+    algebra, where ``simplify`` or ``trigsimp`` can take minutes. With ``unit_axis`` =
+    (C_x, C_y, C_z), symbols of a unit vector, C_z^2 = 1 - C_x^2 - C_y^2 is used as well.
+    Sums of angles are not combined (sin(a)cos(b) + cos(a)sin(b) stays as it is). A sympy
+    Matrix is reduced entry by entry; parts that are not polynomial in a sine or cosine are
+    left alone.
+
+    >>> import sympy as sp
+    >>> a, b = sp.symbols("a b")
+    >>> reduce_trig(sp.sin(a)**2 * sp.cos(b) + sp.cos(a)**2 * sp.cos(b))
+    cos(b)
+    >>> C = sp.symbols("C_x C_y C_z")
+    >>> reduce_trig(C[0]**2 + C[1]**2 + C[2]**2 + sp.sin(a)**2, unit_axis=C)
+    2 - cos(a)**2
+    """
+    if isinstance(expr, sp.MatrixBase):
+        return expr.applyfunc(lambda entry: reduce_trig(entry, unit_axis))
+    if isinstance(expr, str) or not isinstance(expr, (sp.Basic, int, float)):
+        raise TypeError(f"reduce_trig: expr must be a sympy expression; got {expr!r}")
+    relations = []
+    if unit_axis is not None:
+        if len(unit_axis) != 3 or not all(isinstance(c, sp.Symbol) for c in unit_axis):
+            raise TypeError(
+                f"reduce_trig: unit_axis must be three sympy symbols (C_x, C_y, C_z); "
+                f"got {unit_axis!r}"
+            )
+        C_x, C_y, C_z = unit_axis
+        relations.append((C_z, C_x**2 + C_y**2 + C_z**2 - 1))
+    expr = sp.expand(sp.sympify(expr))
+    angles = sorted({f.args[0] for f in expr.atoms(sp.sin, sp.cos)}, key=sp.default_sort_key)
+    back = {}
+    for k, angle in enumerate(angles):
+        s, c = sp.Dummy(f"s{k}"), sp.Dummy(f"c{k}")
+        expr = expr.xreplace({sp.sin(angle): s, sp.cos(angle): c})
+        relations.append((s, s**2 + c**2 - 1))
+        back[s], back[c] = sp.sin(angle), sp.cos(angle)
+    # the relations' leading terms (s_k^2, C_z^2) share no variable, so one division by each
+    # in turn gives the unique remainder: zero exactly when the identity holds
+    for variable, relation in relations:
+        try:
+            expr = sp.rem(expr, relation, variable)
+        except sp.PolynomialError:  # under a root or in a denominator: leave it
+            pass
+    return sp.expand(expr).xreplace(back)
+
+
+def _rational(rng: random.Random) -> sp.Rational:
+    return sp.Rational(rng.randint(-9, 9), rng.randint(1, 9))
+
+
+def exact_instant(t, functions=(), angles=(), *, rng, order=2):
+    """A random exact instant, as a dict for ``expr.xreplace(...)``.
+
+    Each function of ``functions`` (e.g. ``x(t)``) and its derivatives up to ``order`` get
+    random fractions; each angle of ``angles`` gets random fractions for its derivatives, and
+    for cos and sin a rational point on the unit circle ((1-u^2)/(1+u^2), 2u/(1+u^2)), so
+    sin^2 + cos^2 = 1 still holds. An angle must appear only inside sin, cos and
+    derivatives. ``rng`` is a ``random.Random`` with a fixed seed, so every run checks the
+    same instants. Use ``xreplace``, not ``subs``: it replaces each derivative whole.
+
+    >>> import random, sympy as sp
+    >>> t = sp.Symbol("t")
+    >>> a = sp.Function("a")(t)
+    >>> at = exact_instant(t, angles=[a], rng=random.Random(0))
+    >>> (sp.sin(a)**2 + sp.cos(a)**2).xreplace(at)
+    1
+    """
+    if not isinstance(t, sp.Symbol):
+        raise TypeError(f"exact_instant: t must be a sympy Symbol; got {t!r}")
+    if not isinstance(rng, random.Random):
+        raise TypeError("exact_instant: rng must be a random.Random (give it a fixed seed)")
+    if isinstance(order, bool) or not isinstance(order, int) or order < 0:
+        raise ValueError(f"exact_instant: order must be a whole number >= 0; got {order!r}")
+    for name, group in (("functions", functions), ("angles", angles)):
+        for f in group:
+            if not (isinstance(f, sp.Expr) and f.has(t)):
+                raise TypeError(f"exact_instant: {name} must be functions of t; got {f!r}")
+    instant = {}
+    for f in (*functions, *angles):
+        for n in range(order, 0, -1):
+            instant[f.diff(t, n)] = _rational(rng)
+    for f in functions:
+        instant[f] = _rational(rng)
+    for a in angles:
+        u = _rational(rng)
+        instant[sp.cos(a)] = (1 - u**2) / (1 + u**2)
+        instant[sp.sin(a)] = 2 * u / (1 + u**2)
+    return instant
