@@ -164,6 +164,12 @@ class Lab:
             path = Path(env["JUPYTERLAB_SETTINGS_DIR"]) / name
             path.parent.mkdir(parents=True, exist_ok=True)
             path.write_text(text)
+        # matplotlib builds its font cache in the fresh MPLCONFIGDIR once; done here, its
+        # "building the font cache" warning cannot land in a cell's output as stderr
+        subprocess.run(
+            [sys.executable, "-c", "import matplotlib.font_manager"],
+            env=env, check=True, timeout=300, stdin=subprocess.DEVNULL,
+        )  # fmt: skip
         jupyter = Path(sys.executable).with_name("jupyter")
         cmd = [
             str(jupyter),
