@@ -11,6 +11,7 @@ rotation_matrix); an exercise check must never raise and never call garbage corr
 from __future__ import annotations
 
 import importlib
+import random
 import warnings
 
 import numpy as np
@@ -32,8 +33,16 @@ CORE = {
         "t": t,
         "simplify": True,
     },
-    "reduce_trig": {"expr": sp.sin(x) ** 2 * sp.cos(t) + sp.cos(x) ** 2},
+    "reduce_trig": {"expr": sp.sin(x) ** 2 * sp.cos(t) + sp.cos(x) ** 2, "unit_axis": None},
+    "exact_instant": {
+        "t": t,
+        "functions": [sp.Function("s")(t)],
+        "angles": [sp.Function("theta")(t)],
+        "rng": random.Random(0),
+        "order": 2,
+    },
 }
+EXACT = ("reduce_trig", "exact_instant")  # sympy in, sympy out: NaN in may give NaN out
 
 # magnitudes up to 1e100: beyond that, float arithmetic itself overflows (see the last tests)
 FLOATS = st.floats(-1e100, 1e100) | st.sampled_from([np.nan, np.inf, -np.inf, 5e-324, -0.0])
@@ -83,7 +92,28 @@ def known_bug(func: str, arguments: dict) -> bool:
         return has_sympy(arguments["W"])  # test_vee_reads_a_symbolic_list_cleanly
     if func == "angular_velocity":
         return isinstance(arguments["simplify"], np.ndarray)  # test_..._simplify_is_checked
+    if func == "reduce_trig":
+        return not sized(arguments["unit_axis"])  # test_reduce_trig_checks_unit_axis
+    if func == "exact_instant":
+        order = arguments["order"]  # a huge order is not wrong, only endless: not tried
+        huge = isinstance(order, int) and order > 5
+        return huge or not (iterable(arguments["functions"]) and iterable(arguments["angles"]))
     return False
+
+
+def sized(value) -> bool:
+    try:
+        return value is None or len(value) >= 0
+    except TypeError:
+        return False
+
+
+def iterable(value) -> bool:
+    try:
+        iter(value)
+    except TypeError:
+        return False
+    return True
 
 
 def call(func: str, arguments: dict):
@@ -99,8 +129,9 @@ def call(func: str, arguments: dict):
 
 
 def assert_sound(func: str, result) -> None:
-    if func == "reduce_trig":  # a rewriting of any expression: NaN in may give NaN out
-        assert isinstance(result, (sp.Basic, sp.MatrixBase, int, float)), repr(result)
+    if func in EXACT:
+        values = result.values() if isinstance(result, dict) else [result]
+        assert all(isinstance(v, (sp.Basic, sp.MatrixBase, int, float)) for v in values), result
     elif isinstance(result, dict):
         for value in result.values():
             assert_sound(func, value)
@@ -139,7 +170,7 @@ def test_all_garbage_arguments_give_a_clear_error_or_a_sound_result(func, data):
         assert_sound(func, result)
 
 
-@pytest.mark.parametrize("func", [f for f in VALID if f != "vee"])
+@pytest.mark.parametrize("func", [f for f in VALID if f != "vee"])  # the numeric ones
 @SLOW
 @given(data=st.data())
 def test_batches_of_any_shape_broadcast_or_are_refused_by_name(func, data):
@@ -255,3 +286,15 @@ def test_vee_reads_a_symbolic_list_without_a_warning():
 def test_angular_velocity_simplify_is_checked():
     with pytest.raises((TypeError, ValueError), match="^angular_velocity: simplify"):
         rotkin.angular_velocity(sp.eye(3), t, simplify=np.array([1, 2]))
+
+
+@pytest.mark.xfail(strict=True, reason="len(unit_axis) fails first, with its own message")
+def test_reduce_trig_checks_unit_axis():
+    with pytest.raises(TypeError, match="^reduce_trig: unit_axis"):
+        rotkin.reduce_trig(sp.sin(x) ** 2, unit_axis=0.5)
+
+
+@pytest.mark.xfail(strict=True, reason="iterating over None fails first, with its own message")
+def test_exact_instant_checks_functions_and_angles():
+    with pytest.raises(TypeError, match="^exact_instant: angles"):
+        rotkin.exact_instant(t, angles=None, rng=random.Random(0))

@@ -79,8 +79,8 @@ def determinism() -> bool:
     return ok
 
 
-def yes(ok: bool, no: str = "no") -> str:
-    return "yes" if ok else f"**{no}**"
+def yes(ok: bool, no: str = "no", yes: str = "yes") -> str:
+    return yes if ok else f"**{no}**"
 
 
 def pytest(*args: str) -> tuple[bool, float, str]:
@@ -104,7 +104,7 @@ def stability(runs: int) -> bool:
     for run in range(1, runs + 1):
         ok, seconds, last = pytest("notebooks")
         passes += ok
-        print(f"- run {run}: {yes(ok, 'FAIL')} in {seconds:.0f} s ({last})")
+        print(f"- run {run}: {yes(ok, 'FAIL', 'pass')} in {seconds:.0f} s ({last})")
     print(f"\n{passes}/{runs} runs passed.")
     return passes == runs
 
@@ -120,7 +120,7 @@ def main(argv: list[str] | None = None) -> int:
     stable = stability(args.runs)
     ok, seconds, last = pytest()
     print("\n## Nothing lost\n")
-    print(f'full `pytest -m "not browser"`: {yes(ok, "FAIL")} in {seconds:.0f} s ({last})')
+    print(f'full `pytest -m "not browser"`: {yes(ok, "FAIL", "pass")} in {seconds:.0f} s ({last})')
     after = git_state()
     clean = before == after
     if clean:
