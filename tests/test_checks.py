@@ -64,6 +64,7 @@ d_12 = E_8 * 9.81 * t_12**3 * math.cos(lat) / 3
 
 # symbolic exercises: the student's symbols, with assumptions other than the module's
 phi = sp.Symbol("phi")
+Cx, Cy, Cz = sp.symbols("C_x C_y C_z")
 wx, wy, wz = sp.symbols("omega_x omega_y omega_z")
 t = sp.Symbol("t")
 rho = sp.Symbol("rho")
@@ -150,6 +151,12 @@ MISTAKES = [
     (2, 1 + 4 * sp.cos(phi), "sign"),
     (2, 3, "constant"),
     (2, sp.Integer(1), "constant"),
+    # the trace as it comes, still in C_x, C_y, C_z: right on a unit axis, not yet reduced
+    (2, 3 * sp.cos(phi) + (Cx**2 + Cy**2 + Cz**2) * (1 - sp.cos(phi)), "not_reduced"),
+    (2, sp.cos(phi) * (3 - Cx**2 - Cy**2 - Cz**2) + Cx**2 + Cy**2 + Cz**2, "not_reduced"),
+    (2, 3 * sp.cos(phi) + (Cx**2 + Cy**2) * (1 - sp.cos(phi)), "axis_dependent"),
+    # a mistaken trace still in C_x, C_y, C_z gets the mistake's own hint
+    (2, 3 * sp.cos(phi) * (Cx**2 + Cy**2 + Cz**2), "forgot_V"),
     # 3
     (3, [-wy, wx, 0], "order"),
     (3, [0, wz, -wy], "wrong_vector"),
@@ -168,6 +175,9 @@ MISTAKES = [
     (5, [-s_5 * math.sin(15), 0, W_5 + s_5 * math.cos(15)], "degrees"),
     (5, [s_5 * math.sin(b_5), 0, W_5 + s_5 * math.cos(b_5)], "sign"),
     (5, [-s_5 * math.sin(b_5), 0, s_5 * math.cos(b_5)], "forgot_Omega"),
+    (5, [-s_5 * math.cos(b_5), 0, W_5 + s_5 * math.sin(b_5)], "rake_angle"),
+    (5, [-s_5 * math.sin(b_5), 0, -W_5 + s_5 * math.cos(b_5)], "sign"),
+    (5, [s_5 * math.sin(b_5), 0, W_5 - s_5 * math.cos(b_5)], "sign"),
     # 6
     (6, [0, W_5 * s_5 * math.sin(b_5), 0], "order"),
     (6, [0, 0, 0], "forgot_Omega_x_omega_rel"),
@@ -175,6 +185,7 @@ MISTAKES = [
     (6, [0, -W_5 * 24 * math.sin(b_5), 0], "units"),
     (6, [0, -W_5 * 0.4 * math.sin(b_5), 0], "units"),
     (6, [0, -W_5 * s_5 * math.sin(15), 0], "degrees"),
+    (6, [0, -W_5 * s_5 * math.cos(b_5), 0], "rake_angle"),
     # 7
     (7, with_(a_7, 1, 0.125 + w_7 * 1.2), "factor_2"),
     (7, with_(a_7, 1, 0.125 - 2 * w_7 * 1.2), "order"),
@@ -195,6 +206,9 @@ MISTAKES = [
     (8, [-2 * E_8 * 50 * math.cos(lat), 0, 0], "latitude"),
     (8, [-2 * (2 * math.pi / 86400) * 50 * math.sin(lat), 0, 0], "solar_day"),
     (8, [float(f"{cor_8[0]:.3g}"), 0, 0], "rounded"),
+    (8, [-2 * E_8 * 50, 0, 0], "vertical"),
+    (8, [0, 0, 0], "equator"),
+    (8, [-2 * E_8 * 180 * 3.6 * math.sin(lat), 0, 0], "units"),
     # 9
     (9, [ax_9, Om * rho * th1 * cos + Omd * rho * sin, az_9], "factor_2"),
     (9, [ax_9, -2 * Om * rho * th1 * cos + Omd * rho * sin, az_9], "order"),
@@ -207,12 +221,16 @@ MISTAKES = [
     (9, [ax_9 + Om**2 * rho * sin, ay_9, az_9], "forgot_centripetal"),
     # a constant Omega symbol stands for Omega(t): its rate is then zero
     (9, [ax_9, ay_9 - Omd * rho * sin, az_9], "forgot_euler"),
+    # theta a plain symbol: r.diff(t) is zero, as if the bead sat still
+    (9, [-(Om**2) * rho * sin, Omd * rho * sin, 0], "bead_still"),
+    (9, [-(sp.Symbol("Omega") ** 2) * rho * sp.sin(sp.Symbol("theta")), 0, 0], "bead_still"),
     # 10
     (10, [-40 + w_b * 150, 10 - w_b * 300, -3], "forgot_v_B"),
     (10, [12 - 40 - w_b * 150, 10 + w_b * 300, -3], "order"),
     (10, [12 - 40 + w_b * 0.15, 10 - w_b * 0.30, -3], "units"),
     (10, [12 - 40 + 4 * 150, 10 - 4 * 300, -3], "degrees"),
     (10, [12 - 40, 10, -3], "forgot_omega_x_r"),
+    (10, [12 + w_b * 150, -w_b * 300, 0], "forgot_v_rel"),
     # 11
     (11, a_11 - aB_11, "forgot_a_B"),
     (11, a_11 - 2 * np.array(aB_11), "sign"),
@@ -229,6 +247,10 @@ MISTAKES = [
     (11, a_11 - (1 - 1e-3) * np.array(euler_11) - (1 - 1e-3) * np.array(cen_11), "units"),
     (11, a_11 - cen_11, "forgot_centripetal"),
     (11, np.round(a_11, 3), "rounded"),
+    (11, np.round(a_11, 1), "rounded"),
+    (11, a_11 - 2 * np.array(cor_11) - 2 * np.array(aB_11), "sign"),
+    (11, a_11 - a_b, "forgot_a_rel"),
+    (11, a_11 + [0, -12 * al_b, 0], "a_B"),
     # 12
     (12, E_8 * 9.81 * t_12**3 * math.sin(lat) / 3, "latitude"),
     (12, d_12 / 2, "factor_2"),
@@ -238,6 +260,9 @@ MISTAKES = [
     (12, 100 * d_12, "units"),
     (12, (2 * math.pi / 86400) * 9.81 * t_12**3 * math.cos(lat) / 3, "solar_day"),
     (12, 1000 * d_12, "units"),
+    (12, d_12 / 1000, "units"),
+    (12, float(f"{d_12 / 1000:.3g}"), "units"),  # rounded, relative to its own size
+    (12, round(d_12, 3), "rounded"),
 ]
 
 
@@ -272,10 +297,13 @@ def test_each_listed_mistake_gets_its_named_hint(number, answer, hint_name):
 
 
 def test_every_mistake_the_module_knows_is_exercised_here():
-    named = {(n, h) for n, _, h in MISTAKES}
+    """Each mistaken answer the module computes, not just each hint name, is met above."""
+    heard = {}
+    for number, answer, _ in MISTAKES:
+        heard.setdefault(number, []).append(checks.check(number, answer).message)
     for number, build in checks.EXERCISES.items():
         for mistake in build().mistakes:
-            assert (number, mistake.hint_name) in named, (number, mistake.hint_name)
+            assert any(mistake.hint in m for m in heard[number]), (number, mistake.hint_name)
 
 
 def test_mistakes_are_told_apart_from_the_answer_and_each_other():
@@ -396,6 +424,16 @@ def test_malformed_messages_say_what_is_wrong():
     assert "theta.diff(t)" in checks.exercise_9([sp.Symbol("theta_ddot"), 0, 0]).message
     constant_Omega = [e.subs(Om, sp.Symbol("Omega")).doit() for e in a_9]
     assert checks.exercise_9(constant_Omega).hint_name == "forgot_euler"
+    plain_theta = [e.subs(th, sp.Symbol("theta")) for e in a_9]  # unevaluated rates of it
+    message = checks.exercise_9(plain_theta).message
+    assert "plain symbol theta" in message and 'sp.Function("theta")(t)' not in message
+    assert "sp.Function('theta')(t)" in message
+    # a third derivative is read (it is wrong, not unreadable)
+    result = checks.exercise_9([ax_9 + th.diff(t, 3), ay_9, az_9])
+    assert result.status == "incorrect" and "y and z components already agree" in result.message
+    # a shape message says what the answer is, and then once what the exercise asks for
+    message = checks.exercise_1(np.eye(2)).message
+    assert "it is a 2x2 array." in message and message.count("asks for") == 1
 
 
 def test_exact_sympy_numbers_count_as_numbers():

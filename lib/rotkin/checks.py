@@ -19,13 +19,16 @@ How answers are compared:
 
 * **numbers, vectors, matrices**: a target matches when |answer - target| <= 1e-6 |expected|
   (the Euclidean norm for vectors and matrices, relative to the size of the expected
-  answer). An answer within 1e-3 of the expected one but not 1e-6 gets the ``rounded`` hint.
-  Exact sympy numbers (``sp.pi / 3``, ``sp.sqrt(2)``) are evaluated first.
+  answer). An answer within 1e-3 (then 1e-2) of the expected one but not 1e-6 gets the
+  ``rounded`` hint; one within 1e-3 (then 1e-2) of a mistaken answer, relative to that
+  answer's own size, is taken for that mistake, rounded. Exact sympy numbers
+  (``sp.pi / 3``, ``sp.sqrt(2)``) are evaluated first.
 * **expressions**: symbols are matched by name (``phi``, ``omega_x``, the functions
-  ``s(t)`` and ``Omega(t)``), then the difference from the target is expanded; if that is
-  not already 0, it is evaluated at 6 random rational points (a fixed seed), exactly where
-  the value is rational and to 30 digits otherwise (to 1e-9 relative if the answer holds
-  floats).
+  ``theta(t)`` and ``Omega(t)``), then the difference from the target is expanded; if that
+  is not already 0, it is evaluated at 6 random rational points (a fixed seed), exactly
+  where the value is rational and to 30 digits otherwise (to 1e-9 relative if the answer
+  holds floats). An answer to exercise 2 that still holds C_x, C_y, C_z is first reduced
+  with C_x^2 + C_y^2 + C_z^2 = 1 (:func:`rotkin.reduce_trig`).
 
 Strings are never evaluated, and a check never raises: whatever it is given, it answers.
 
@@ -50,6 +53,7 @@ import numpy as np
 import sympy as sp
 from sympy.core.function import AppliedUndef
 
+from .exact import reduce_trig
 from .motion import absolute_acceleration, absolute_velocity, angular_acceleration, cross
 from .rotation import rotation_matrix, skew
 
@@ -58,14 +62,17 @@ __all__ = [
     "EXERCISES",
     "RTOL",
     "ROUNDED_RTOL",
+    "ROUGH_RTOL",
     "check",
     *(f"exercise_{n}" for n in range(1, 13)),
 ]
 
 #: relative tolerance of every numeric comparison (of the expected answer's size)
 RTOL = 1e-6
-#: within this (but not RTOL) of the expected answer: the "rounded" hint
+#: within this (but not RTOL) of the expected answer: the "rounded" hint; within ROUGH_RTOL,
+#: the same hint at "1 part in 100" (an answer typed to two or three figures)
 ROUNDED_RTOL = 1e-3
+ROUGH_RTOL = 1e-2
 #: the random rational points at which expressions are compared
 SEED = 20060318
 N_POINTS = 6
@@ -153,6 +160,9 @@ class _Exercise:
     generic_hint: str
     symbols: tuple[str, ...] = ()  # the symbol names an expression may use
     functions: tuple[str, ...] = ()  # the functions of t it may use (and their derivatives)
+    # (C_x, C_y, C_z) of a unit axis that a right answer no longer holds: an answer that still
+    # does is reduced with C_x^2 + C_y^2 + C_z^2 = 1 (rotkin.reduce_trig) before it is judged
+    axis_symbols: tuple[str, ...] = ()
 
     @property
     def symbolic(self) -> bool:
@@ -163,8 +173,8 @@ KIND_WANTED = {
     "number": "a single number (a float such as 0.25, or an exact sympy number)",
     "vector": "a 3-vector: three numbers, e.g. [1.0, -2.0, 0.5] or np.array([...])",
     "matrix": "a 3x3 matrix: a numpy array, or a list of three rows of three numbers",
-    "expression": "a single sympy expression",
-    "expression vector": "a 3-vector of sympy expressions, e.g. sp.Matrix([a, b, c])",
+    "expression": "a single sympy expression in {names}",
+    "expression vector": "a 3-vector of sympy expressions in {names}, e.g. sp.Matrix([a, b, c])",
 }
 
 
@@ -252,21 +262,14 @@ def _read_numeric(kind: str, answer) -> np.ndarray:
         if kind != "matrix" and squeezed.shape == want:
             array = squeezed  # a 3x1 column, a 1x3 row, a 1-element list
         elif array.ndim == 0:
-            raise _Malformed(f"it is a single number, but this exercise asks for {_kind_a(kind)}")
+            raise _Malformed("it is a single number")
         elif array.ndim == 1:
-            raise _Malformed(
-                f"it has {array.size} components, but this exercise asks for {_kind_a(kind)}"
-            )
+            raise _Malformed(f"it has {array.size} components")
         else:
-            shape = "x".join(map(str, array.shape))
-            raise _Malformed(f"it is a {shape} array, but this exercise asks for {_kind_a(kind)}")
+            raise _Malformed(f"it is a {'x'.join(map(str, array.shape))} array")
     if not np.all(np.isfinite(array)):
         raise _Malformed("it holds NaN or infinity (did a division by zero happen?)")
     return array
-
-
-def _kind_a(kind: str) -> str:
-    return {"number": "a single number", "vector": "a 3-vector", "matrix": "a 3x3 matrix"}[kind]
 
 
 @functools.cache
@@ -306,9 +309,14 @@ def _read_expression(ex: _Exercise, value) -> sp.Expr:
     return _canonical(ex, expr)
 
 
+def _allowed(ex: _Exercise) -> str:
+    """The names an expression answer may use, as a student types them."""
+    return ", ".join([*ex.symbols, *(f"{f}(t)" for f in ex.functions)])
+
+
 def _canonical(ex: _Exercise, expr: sp.Expr) -> sp.Expr:
     """Rename the student's symbols, functions of t and their derivatives to the checks' own."""
-    allowed = ", ".join([*ex.symbols, *(f"{f}(t)" for f in ex.functions)])
+    allowed = _allowed(ex)
     replace = {}
     for d in expr.atoms(sp.Derivative):
         f = d.expr
@@ -320,9 +328,15 @@ def _canonical(ex: _Exercise, expr: sp.Expr) -> sp.Expr:
             and f.args[0].name == "t"
             and all(v == f.args[0] for v in d.variables)
         )
+        if not ok and isinstance(f, sp.Symbol) and f.name in ex.functions:
+            raise _Malformed(
+                f"it holds {d}, a rate of the plain symbol {f}, which does not change with t: "
+                f"use the givens cell's {f} = sp.Function({f.name!r})(t)"
+            )
         if not ok:
             raise _Malformed(f"it holds the derivative {d}, which this exercise does not use")
         replace[d] = _derivative_symbol(f.func.__name__, d.derivative_count)
+    canonical = set(replace.values())  # a third derivative is allowed, just not expected
     expr = expr.xreplace(replace)
     replace = {}
     for f in expr.atoms(AppliedUndef):
@@ -331,14 +345,13 @@ def _canonical(ex: _Exercise, expr: sp.Expr) -> sp.Expr:
             raise _Malformed(f"it holds {f}; this exercise's answer uses only {allowed}")
         replace[f] = _derivative_symbol(name, 0)
     expr = expr.xreplace(replace)
-    canonical = {_canonical_symbol(n) for n in ex.symbols} | {
-        _derivative_symbol(f, k) for f in ex.functions for k in range(3)
-    }
+    names = (*ex.symbols, *ex.axis_symbols)
+    canonical |= {_canonical_symbol(n) for n in names} | set(replace.values())
     replace = {}
     for symbol in expr.free_symbols:
         if symbol in canonical:
             continue
-        if symbol.name in ex.symbols:
+        if symbol.name in names:
             replace[symbol] = _canonical_symbol(symbol.name)
         elif symbol.name in ex.functions:  # a constant where a function of t is expected
             replace[symbol] = _derivative_symbol(symbol.name, 0)
@@ -365,16 +378,16 @@ def _read_symbolic(ex: _Exercise, answer):
     if isinstance(answer, sp.MatrixBase):
         if answer.shape not in ((3, 1), (1, 3)):
             shape = "x".join(map(str, answer.shape))
-            raise _Malformed(f"it is a {shape} matrix, but this exercise asks for a 3-vector")
+            raise _Malformed(f"it is a {shape} matrix")
         entries = list(answer)
     elif isinstance(answer, (list, tuple, np.ndarray)):
         entries = list(np.ravel(np.array(answer, dtype=object))) if _is_flat(answer) else None
         if entries is None:
             raise _Malformed("it is a nested list; give the three components in one list")
         if len(entries) != 3:
-            raise _Malformed(f"it has {len(entries)} components; this exercise asks for 3")
+            raise _Malformed(f"it has {len(entries)} components")
     else:
-        raise _Malformed(f"it is {_describe(answer)}, not a 3-vector")
+        raise _Malformed(f"it is {_describe(answer)}")
     return [_read_expression(ex, e) for e in entries]
 
 
@@ -456,6 +469,10 @@ def _judge_quietly(ex: _Exercise, answer) -> CheckResult:
     n = ex.number
     if ex.symbolic:
         compare = "compared exactly: by the difference of the expressions"
+        if ex.axis_symbols:
+            answer, verdict = _reduce_on_unit_axis(ex, answer)
+            if verdict is not None:
+                return _incorrect(n, compare, verdict)
         if ex.kind == "expression" and not answer.free_symbols and ex.expected.free_symbols:
             return CheckResult(
                 n,
@@ -480,26 +497,61 @@ def _judge_quietly(ex: _Exercise, answer) -> CheckResult:
     for mistake in ex.mistakes:
         if _close(answer, mistake.value, scale, RTOL):
             return _incorrect(n, compare, mistake)
-    if _close(answer, ex.expected, scale, ROUNDED_RTOL):
-        return _incorrect(
-            n,
-            compare,
-            _Target(
-                "rounded",
-                None,
-                f"close: your answer agrees to about 1 part in {1 / ROUNDED_RTOL:g}, but not to "
-                f"{RTOL:g}. Did you type a rounded number, or use a constant other than the "
-                "one the statement gives? Compute it in Python and assign the result itself.",
-            ),
-        )
-    # a rounded mistaken answer is still that mistake: the nearest one, if any is close
-    distance = [float(np.linalg.norm(answer - m.value)) for m in ex.mistakes]
-    if distance and min(distance) <= ROUNDED_RTOL * scale:
-        return _incorrect(n, compare, ex.mistakes[int(np.argmin(distance))])
+    for rtol in (ROUNDED_RTOL, ROUGH_RTOL):
+        if _close(answer, ex.expected, scale, rtol):
+            return _incorrect(n, compare, _rounded(rtol))
+        # a rounded mistaken answer is still that mistake: the nearest one, relative to its
+        # own size (a mistake in the units can be 1000 times smaller than the answer)
+        gaps = [_relative_gap(answer, m.value, scale) for m in ex.mistakes]
+        if gaps and min(gaps) <= rtol:
+            return _incorrect(n, compare, ex.mistakes[int(np.argmin(gaps))])
     extra = _agreeing_parts(ex, answer, scale)
     return CheckResult(
         n, "incorrect", f"Exercise {n}: not yet ✗ ({compare}).\nHint: {ex.generic_hint}{extra}"
     )
+
+
+def _relative_gap(answer: np.ndarray, target, scale: float) -> float:
+    """|answer - target| relative to the target's size (the answer's scale if it is zero)."""
+    target = np.asarray(target, dtype=float)
+    size = float(np.linalg.norm(target)) or scale
+    return float(np.linalg.norm(answer - target)) / size
+
+
+def _rounded(rtol: float) -> _Target:
+    return _Target(
+        "rounded",
+        None,
+        f"close: your answer agrees to about 1 part in {1 / rtol:g}, but not to {RTOL:g}. "
+        "Did you type a rounded number, or use a constant other than the one the statement "
+        "gives? Compute it in Python and assign the result itself.",
+    )
+
+
+def _reduce_on_unit_axis(ex: _Exercise, answer):
+    """An answer that still holds C_x, C_y, C_z, reduced with |ê| = 1; and a verdict if due."""
+    axis = tuple(_canonical_symbol(name) for name in ex.axis_symbols)
+    entries = answer if isinstance(answer, list) else [answer]
+    if not any(e.free_symbols & set(axis) for e in entries):
+        return answer, None
+    names = ", ".join(ex.axis_symbols)
+    reduced = [reduce_trig(e, unit_axis=axis) for e in entries]
+    if any(e.free_symbols & set(axis) for e in reduced):
+        hint = (
+            f"your answer depends on the axis: it still holds {names} after using "
+            f"{' + '.join(f'{c}²' for c in ex.axis_symbols)} = 1, so it is not the same for "
+            "every unit axis. Check each term against the note's formula."
+        )
+        return answer, _Target("axis_dependent", None, hint)
+    reduced = reduced if isinstance(answer, list) else reduced[0]
+    if _equal_symbolic(ex, reduced, ex.expected):
+        hint = (
+            f"right for a unit axis, but not yet written without {names}: use "
+            f"{' + '.join(f'{c}²' for c in ex.axis_symbols)} = 1 to remove them "
+            f"(rotkin.reduce_trig(expr, unit_axis=({names})) does it), then give the result."
+        )
+        return answer, _Target("not_reduced", None, hint)
+    return reduced, None
 
 
 def _incorrect(n: int, compare: str, mistake: _Target) -> CheckResult:
@@ -536,9 +588,7 @@ def check(number: int, answer) -> CheckResult:
         reason = str(why)
     except Exception as err:  # noqa: BLE001 - the last line of defence: never a traceback
         reason = f"reading it failed ({type(err).__name__})"
-    wanted = KIND_WANTED[ex.kind]
-    if ex.symbolic:
-        wanted += " in " + ", ".join([*ex.symbols, *(f"{f}(t)" for f in ex.functions)])
+    wanted = KIND_WANTED[ex.kind].format(names=_allowed(ex))
     return CheckResult(
         number,
         "malformed",
@@ -616,6 +666,7 @@ def _exercise_2() -> _Exercise:
         "add the three diagonal entries of the note's R(ê, φ) (notebook 01) and use "
         "C_x² + C_y² + C_z² = 1.",
         symbols=("phi",),
+        axis_symbols=("C_x", "C_y", "C_z"),
     )
 
 
@@ -718,6 +769,9 @@ def _antenna_variants():
             _antenna(d["Omega_deg_s"], spin, math.sin(d["rake_deg"]), math.cos(d["rake_deg"]))[1],
         ),
         "forward": (right[0], _antenna(d["Omega_deg_s"], spin, -s, c)[1]),
+        "rake_angle": (right[0], _antenna(d["Omega_deg_s"], spin, c, s)[1]),
+        "Omega_sign": (-right[0], right[1]),
+        "spin_sign": (right[0], -right[1]),
     }
 
 
@@ -727,6 +781,21 @@ ANTENNA_HINTS = {
     "rev_s": ("units", "24 rpm is 0.4 revolutions per second; in rad/s there is a factor 2π."),
     "degrees": ("degrees", DEGREES_HINT.format(what="of the rake, 15°,")),
     "forward": ("sign", "the mast is raked aft: with x forward, its top leans toward -x."),
+    "rake_angle": (
+        "rake_angle",
+        "sin and cos of the rake are swapped: the 15° are measured from the vertical, so the "
+        "mast is nearly upright, not nearly flat on the deck.",
+    ),
+    "Omega_sign": (
+        "sign",
+        "the boat's Ω points the wrong way: a turn to port (left) with z up is "
+        "counterclockwise seen from above, so Ω is along +z.",
+    ),
+    "spin_sign": (
+        "sign",
+        "ω_rel points the wrong way: the spin is right-handed about the mast's upward "
+        "direction, so ω_rel points up the mast.",
+    ),
 }
 
 
@@ -765,7 +834,8 @@ def _exercise_6() -> _Exercise:
             "order",
             angular_acceleration(omega_rel, zero, Omega, zero),
             "your α has the opposite sign: ω_rel × Ω instead of Ω × ω_rel (the cross product "
-            "in the wrong order), or the mast raked forward instead of aft.",
+            "in the wrong order), or one of the two pointing the wrong way: Ω along +z for a "
+            "turn to port, ω_rel up the mast, the mast raked aft.",
         ),
         _Target(
             "forgot_Omega_x_omega_rel",
@@ -774,7 +844,7 @@ def _exercise_6() -> _Exercise:
             "add. The boat carries the spin axis round, which gives the term Ω × ω_rel.",
         ),
     ]
-    for key in ("Omega_units", "rpm_units", "rev_s", "degrees"):
+    for key in ("Omega_units", "rpm_units", "rev_s", "degrees", "rake_angle"):
         W, w = variants[key]
         name, hint = ANTENNA_HINTS[key]
         mistakes.append(_Target(name, angular_acceleration(W, zero, w, zero), hint))
@@ -807,8 +877,9 @@ def _exercise_7() -> _Exercise:
     omega, alpha = np.array([0.0, 0.0, rate]), np.array([0.0, 0.0, d["alpha"]])
     a = absolute_acceleration(r, v_rel, np.zeros(3), omega, alpha)
     order_hint = (
-        "a cross product is in the wrong order ({which}): the order sets the sign. "
-        "The formula sheet has α × r and 2 ω × v_rel."
+        "{term} has the wrong sign: {which} (the order sets the sign), or {vector} pointing "
+        "down. The platform turns counterclockwise seen from above and speeds up, so ω and α "
+        "are along +k; the formula sheet has α × r and 2 ω × v_rel."
     )
     centripetal = cross(omega, cross(omega, r))
     return _Exercise(
@@ -824,17 +895,21 @@ def _exercise_7() -> _Exercise:
             _Target(
                 "order",
                 _merry_go_round(rate, d["alpha"], order_coriolis=True),
-                order_hint.format(which="v_rel × ω"),
+                order_hint.format(term="the Coriolis term", which="v_rel × ω", vector="ω"),
             ),
             _Target(
                 "order",
                 _merry_go_round(rate, d["alpha"], order_euler=True),
-                order_hint.format(which="r × α"),
+                order_hint.format(term="the α × r term", which="r × α", vector="α"),
             ),
             _Target(
                 "order",
                 _merry_go_round(rate, d["alpha"], order_coriolis=True, order_euler=True),
-                order_hint.format(which="r × α and v_rel × ω"),
+                order_hint.format(
+                    term="the Coriolis and α × r terms",
+                    which="v_rel × ω and r × α",
+                    vector="ω and α",
+                ),
             ),
             _Target(
                 "sign",
@@ -926,6 +1001,26 @@ def _exercise_8() -> _Exercise:
                 "sin and cos of the latitude are swapped: at latitude λ, Earth's ω has "
                 "ω cos λ along north and ω sin λ up (at the pole, λ = 90°, it is all up).",
             ),
+            _Target(
+                "vertical",
+                2 * cross(np.array([0.0, 0.0, EARTH_DATA["Omega"]]), v_rel),
+                "Earth's ω is not along the local up (it is only at the pole): it is parallel "
+                "to Earth's axis, which at latitude λ lies in the north–up plane, λ above the "
+                "northern horizon.",
+            ),
+            _Target(
+                "equator",
+                np.zeros(3),
+                "the term is not zero here. It would be on the equator, where Earth's ω "
+                "points due north, along the train's velocity; at 35° N, ω also has a part "
+                "straight up.",
+            ),
+            _Target(
+                "units",
+                2 * cross(omega, np.array([0.0, TRAIN_DATA["speed_kmh"] * 3.6, 0.0])),
+                "km/h to m/s is a division by 3.6, not a multiplication (1 km/h = 1000 m / "
+                "3600 s).",
+            ),
         ),
         "write Earth's ω on the local (east, north, up) axes at latitude 35°, then take "
         "2 ω × v_rel (notebook 04).",
@@ -956,6 +1051,12 @@ def _exercise_9() -> _Exercise:
     def without(name, replacement=None):
         rest = sum((v for k, v in terms.items() if k != name), sp.zeros(3, 1))
         return list(rest if replacement is None else rest + replacement)
+
+    still = (
+        "your answer has no θ̇ or θ̈, as if the bead sat still on the hoop. Is theta a "
+        'function of time, theta = sp.Function("theta")(t) as in the givens cell? Then '
+        "r.diff(t) sees the bead move."
+    )
 
     return _Exercise(
         9,
@@ -1010,6 +1111,8 @@ def _exercise_9() -> _Exercise:
                 without("centripetal"),
                 "the centripetal term ω × (ω × r) is missing.",
             ),
+            _Target("bead_still", list(terms["euler"] + terms["centripetal"]), still),
+            _Target("bead_still", list(terms["centripetal"]), still),
         ),
         "on the hoop's axes v_rel and a_rel are the first and second derivatives of r's "
         "components; ω = Ω k, α = Ω̇ k; put them in the formula sheet's a (notebook 04).",
@@ -1070,6 +1173,11 @@ def _exercise_10() -> _Exercise:
                 v() - cross(omega, r_AB),
                 "the axes turn with the boat: the term ω × r_A/B is missing.",
             ),
+            _Target(
+                "forgot_v_rel",
+                v() - v_rel,
+                "the helicopter's own velocity seen from the boat, v_rel, is missing.",
+            ),
         ),
         "v = v_B + v_rel + ω × r_A/B (notebook 05), in m/s with r_A/B in m and ω in rad/s.",
     )
@@ -1084,12 +1192,13 @@ def _exercise_11() -> _Exercise:
         omega, alpha, r_AB, _, a_B = _boat(**slip)
         return absolute_acceleration(r_AB, v_rel, a_rel, omega, alpha, a_B)
 
-    omega, alpha, r_AB, _, a_B = _boat()
+    omega, alpha, r_AB, v_B, a_B = _boat()
     euler = cross(alpha, r_AB)
     coriolis = 2 * cross(omega, v_rel)
     order_hint = (
-        "a cross product is in the wrong order ({which}): the order sets the sign. The "
-        "formula sheet has α × r_A/B and 2 ω × v_rel."
+        "{term} the wrong sign: {which} (the order sets the sign), or {vector} taken along "
+        "+z there. The formula sheet has α × r_A/B and 2 ω × v_rel, and a turn to starboard "
+        "that tightens has ω and α along -z."
     )
     return _Exercise(
         11,
@@ -1124,12 +1233,41 @@ def _exercise_11() -> _Exercise:
                 a() - coriolis / 2,
                 "the Coriolis term is 2 ω × v_rel: the factor 2 is missing.",
             ),
-            _Target("order", a() - 2 * coriolis, order_hint.format(which="v_rel × ω")),
-            _Target("order", a() - 2 * euler, order_hint.format(which="r_A/B × α")),
+            _Target(
+                "order",
+                a() - 2 * coriolis,
+                order_hint.format(term="the Coriolis term has", which="v_rel × ω", vector="ω"),
+            ),
+            _Target(
+                "order",
+                a() - 2 * euler,
+                order_hint.format(term="the α × r_A/B term has", which="r_A/B × α", vector="α"),
+            ),
             _Target(
                 "order",
                 a() - 2 * euler - 2 * coriolis,
-                order_hint.format(which="r_A/B × α and v_rel × ω"),
+                order_hint.format(
+                    term="the α × r_A/B and Coriolis terms have",
+                    which="r_A/B × α and v_rel × ω",
+                    vector="α and ω",
+                ),
+            ),
+            _Target(
+                "sign",
+                a() - 2 * coriolis - 2 * a_B,
+                "ω points the wrong way: a turn to starboard (right) with z up is clockwise "
+                "seen from above, so ω is along -z (your α is right).",
+            ),
+            _Target(
+                "forgot_a_rel",
+                a() - a_rel,
+                "the helicopter's own acceleration seen from the boat, a_rel, is missing.",
+            ),
+            _Target(
+                "a_B",
+                a() + cross(alpha, v_B),
+                "a_B is ω × v_B alone. At constant speed v_B = 12 i, and i turns at ω × i "
+                "whatever α is: α changes how fast the turn grows, not v_B at this instant.",
             ),
             _Target(
                 "units",
@@ -1210,6 +1348,9 @@ def _exercise_12() -> _Exercise:
             ),
             _Target(
                 "units", number(1000 * d), "the answer is asked in metres; yours looks like mm."
+            ),
+            _Target(
+                "units", number(d / 1000), "the answer is asked in metres; yours looks like km."
             ),
         ),
         "to first order in ω, the falling speed is g t downward; the east component of "
