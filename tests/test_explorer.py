@@ -4,12 +4,15 @@ notebook stores a stable output for it (tests/notebook_tools.drop_live_widgets).
 from __future__ import annotations
 
 import base64
+import io
 import math
 import time
 
 import nbformat
 import numpy as np
 import pytest
+from matplotlib.text import Text
+from PIL import Image
 
 import rotkin
 from notebook_tools import WIDGET_VIEW, drop_live_widgets
@@ -42,6 +45,27 @@ def test_first_frame_is_the_note_with_the_exact_a_B(still):
     assert {name: slider.value for name, slider in still.sliders.items()} == {
         name: spec[4] for name, spec in explorer.SLIDERS.items()
     }
+
+
+def test_first_frame_is_readable_when_projected(still):
+    """The stored frame is what a projected notebook or RISE slide shows: it must fit a
+    notebook's output area (about 1000 pixels) without being scaled down, and its smallest
+    text must stay at least 13 pixels high (9 points at 110 dpi), like the notebook's own."""
+    with Image.open(io.BytesIO(still.frame_png())) as frame:
+        width, height = frame.size
+    assert (width, height) == (946, 616)
+    still.figure.canvas.draw()  # lay the texts out, as the first frame did
+    texts = [
+        t
+        for t in still.figure.findobj(Text)
+        if t.get_visible() and t.get_text().strip() and t.get_window_extent().width > 0
+    ]
+    smallest = min(t.get_fontsize() for t in texts) * still.figure.dpi / 72
+    assert smallest >= 13, f"the smallest text is {smallest:.1f} pixels high"
+    inside = still.figure.bbox.padded(1)
+    outside = [t.get_text() for t in texts if not inside.contains(*t.get_window_extent().p0)]
+    outside += [t.get_text() for t in texts if not inside.contains(*t.get_window_extent().p1)]
+    assert not outside, f"text cut off at the figure's edge: {outside}"
 
 
 def test_a_slider_change_redraws(ex):

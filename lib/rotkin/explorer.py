@@ -73,7 +73,8 @@ class Explorer:
 
     ``turn_rate_deg`` (°/s, positive turns left), ``speed`` (m/s) and ``v_rel_scale`` (the
     radar's v_rel is multiplied by it; 1 is the note's data) start the sliders; ``dpi``
-    sets the figure's resolution (it is 10 x 5.8 inches: 900 x 522 pixels at 90 dpi).
+    sets the figure's resolution (it is 8.6 x 5.6 inches: 946 x 616 pixels at 110 dpi, so
+    that its smallest text is 9 points = 13.75 pixels and stays readable when projected).
 
     >>> ex = Explorer()
     >>> round(float(ex.scene.terms["coriolis"][1]), 4)
@@ -86,7 +87,7 @@ class Explorer:
     >>> ex.close()
     """
 
-    def __init__(self, *, turn_rate_deg=5.0, speed=15.0, v_rel_scale=1.0, dpi=90):
+    def __init__(self, *, turn_rate_deg=5.0, speed=15.0, v_rel_scale=1.0, dpi=110):
         values = {"turn_rate_deg": turn_rate_deg, "speed": speed, "v_rel_scale": v_rel_scale}
         for name, value in values.items():
             _check_value("Explorer", name, value)
@@ -96,24 +97,33 @@ class Explorer:
         self._hold = False
         self.scene = self._scene()
 
-        self.figure = Figure(figsize=(10, 5.8), dpi=dpi)
+        self.figure = Figure(figsize=(8.6, 5.6), dpi=dpi)
         FigureCanvasAgg(self.figure)
         ax_view, self._ax_bars = self.figure.subplots(1, 2, width_ratios=[2.2, 1])
         self.view = TopView(
             ax_view, self.scene, terms=True, xlim=(-300, 900), ylim=(-560, 420), legend=False
         )
-        ax_view.set_title("Top view at t = 0 (z up, out of the page)", fontsize=10)
+        ax_view.set_title("Top view at t = 0 (z up, out of the page)", fontsize=11)
         self.bars = TermMagnitudes(self._ax_bars, self.scene, xmax=20.0)
-        self._ax_bars.set_title("the five terms, magnitudes", fontsize=10)
+        for text in self.bars.texts.values():  # the numbers a class reads off
+            text.set_fontsize(10.5)
+        self._ax_bars.set_title("the five terms, magnitudes", fontsize=11)
         self.figure.suptitle(
-            "Watch the Coriolis term 2ω × v_rel (red) grow with v_rel and with ω", fontsize=11
+            r"Watch the Coriolis term $2\omega \times v_{rel}$ (red) grow with $v_{rel}$"
+            r" and with $\omega$",
+            fontsize=12,
         )
         # the legend sits below the axes, where no moving artist ever draws over it
         self.figure.legend(
-            handles=self.view.handles(), loc="lower center", ncols=3, fontsize=8, frameon=False
+            handles=self.view.handles(),
+            loc="lower center",
+            bbox_to_anchor=(0.5, 0.015),
+            ncols=3,
+            fontsize=9.5,
+            frameon=False,
         )
         # fixed margins (what tight_layout finds, without its cost at every start)
-        self.figure.subplots_adjust(left=0.085, right=0.975, bottom=0.22, top=0.885, wspace=0.3)
+        self.figure.subplots_adjust(left=0.095, right=0.955, bottom=0.25, top=0.875, wspace=0.42)
         # Blitting: the axes, ticks and legend are drawn once into a background; a change
         # redraws only the artists that move, over a copy of it.
         self._moving = [
