@@ -64,7 +64,7 @@ def determinism() -> bool:
             try:
                 first, second = (to_text(execute(copy / name)) for _ in range(2))
             except Exception as err:  # a broken notebook: report it and go on
-                print(f"| `{name}` | fails: {type(err).__name__} | |")
+                print(f"| `{name}` | fails: {getattr(err, 'ename', type(err).__name__)} | |")
                 ok = False
                 continue
             same, fresh = first == second, first == stored

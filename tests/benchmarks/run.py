@@ -129,7 +129,7 @@ def bench_notebooks(repeats: int, summary: list) -> str:
                 try:
                     times[path].append(wall_time(path))
                 except Exception as err:  # someone's notebook is broken: report it, go on
-                    failed[path] = f"failed: {type(err).__name__}"
+                    failed[path] = f"failed: {getattr(err, 'ename', type(err).__name__)}"
         floor_s = statistics.median(floors)
         rows = [[f"floor (imports only, {len(floors)} runs)", f"{floor_s:.2f}", "1.00", "", ""]]
         total, worst, profile = 0.0, (0.0, ""), []
