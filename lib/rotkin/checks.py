@@ -853,7 +853,7 @@ def _exercise_6() -> _Exercise:
         "vector",
         alpha,
         tuple(mistakes),
-        "α = Ω̇ + ω̇_rel + Ω × ω_rel (notebook 03); which of the three terms survive here?",
+        "α = dΩ/dt + dω_rel/dt + Ω × ω_rel (notebook 03); which of the three terms survive here?",
     )
 
 
@@ -1053,7 +1053,7 @@ def _exercise_9() -> _Exercise:
         return list(rest if replacement is None else rest + replacement)
 
     still = (
-        "your answer has no θ̇ or θ̈, as if the bead sat still on the hoop. Is theta a "
+        "your answer has no dθ/dt or d²θ/dt², as if the bead sat still on the hoop. Is theta a "
         'function of time, theta = sp.Function("theta")(t) as in the givens cell? Then '
         "r.diff(t) sees the bead move."
     )
@@ -1092,14 +1092,14 @@ def _exercise_9() -> _Exercise:
             _Target(
                 "a_rel",
                 without("relative", a_rel_along),
-                "a_rel is incomplete: the bead goes round the hoop, so besides ρ θ̈ along the "
-                "hoop, a_rel has a part ρ θ̇² toward the hoop's centre. Differentiate r's "
+                "a_rel is incomplete: the bead goes round the hoop, so besides ρ d²θ/dt² along "
+                "the hoop, a_rel has a part ρ (dθ/dt)² toward the hoop's centre. Differentiate r's "
                 "components twice.",
             ),
             _Target(
                 "forgot_euler",
                 without("euler"),
-                "Ω may change with time: the term α × r, with α = Ω̇ k, is missing.",
+                "Ω may change with time: the term α × r, with α = (dΩ/dt) k, is missing.",
             ),
             _Target(
                 "forgot_coriolis",
@@ -1115,7 +1115,7 @@ def _exercise_9() -> _Exercise:
             _Target("bead_still", list(terms["centripetal"]), still),
         ),
         "on the hoop's axes v_rel and a_rel are the first and second derivatives of r's "
-        "components; ω = Ω k, α = Ω̇ k; put them in the formula sheet's a (notebook 04).",
+        "components; ω = Ω k, α = (dΩ/dt) k; put them in the formula sheet's a (notebook 04).",
         symbols=("rho",),
         functions=("theta", "Omega"),
     )
