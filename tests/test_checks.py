@@ -469,6 +469,18 @@ def test_check_refuses_an_unknown_exercise_number():
         checks.check("7", 1.0)
 
 
+def test_a_printed_verdict_is_wrapped_at_word_boundaries():
+    """A notebook's output area breaks long lines mid-word; the printed verdict does not."""
+    for number, answer, _ in MISTAKES + [(5, "24 rpm", None), (9, [sp.Symbol("x"), 0, 0], None)]:
+        result = checks.check(number, answer)
+        printed = str(result)
+        assert all(len(line) <= checks.WIDTH for line in printed.split("\n")), printed
+        assert printed.split() == result.message.split()  # the same words, only re-wrapped
+        if "Hint: " in printed:  # the hint's own lines are indented under its first word
+            continuation = printed.split("Hint: ", 1)[1].split("\n")[1:]
+            assert all(line.startswith(" " * len("Hint: ")) for line in continuation), printed
+
+
 def test_check_result_is_its_verdict():
     result = checks.CheckResult(1, "incorrect", "Exercise 1: not yet", "order")
     assert repr(result) == str(result) == "Exercise 1: not yet"

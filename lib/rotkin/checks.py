@@ -45,6 +45,7 @@ import functools
 import math
 import numbers
 import random
+import textwrap
 from dataclasses import dataclass
 from types import MappingProxyType
 from typing import Any
@@ -78,6 +79,8 @@ SEED = 20060318
 N_POINTS = 6
 
 STATUSES = ("unanswered", "correct", "incorrect", "malformed")
+#: a verdict is printed in lines of at most this many characters
+WIDTH = 88
 
 
 # ----------------------------------------------------------------------------- the data
@@ -111,6 +114,8 @@ BOAT_DATA = MappingProxyType(
 class CheckResult:
     """The verdict on one answer; printing it (or showing it in a cell) shows ``message``.
 
+    ``message`` is the verdict in full, one line for the verdict and one for the hint or the
+    reason; printed, its lines are wrapped at ``WIDTH`` characters.
     ``status`` is one of ``"unanswered"``, ``"correct"``, ``"incorrect"``, ``"malformed"``;
     ``hint_name`` names the mistake the answer matched (``"factor_2"``, ``"order"``,
     ``"degrees"``, ``"units"``, ``"sign"``, ``"rounded"``...) or is ``None``.
@@ -135,7 +140,20 @@ class CheckResult:
         return self.status == "correct"
 
     def __str__(self) -> str:
-        return self.message
+        """``message``, wrapped at word boundaries (a notebook's output breaks mid-word)."""
+        lines = []
+        for line in self.message.split("\n"):
+            indent = " " * len("Hint: ") if line.startswith("Hint: ") else ""
+            lines.append(
+                textwrap.fill(
+                    line,
+                    WIDTH,
+                    subsequent_indent=indent,
+                    break_long_words=False,
+                    break_on_hyphens=False,
+                )
+            )
+        return "\n".join(lines)
 
     __repr__ = __str__
 
