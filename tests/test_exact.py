@@ -63,3 +63,8 @@ def test_an_instant_checks_what_reduction_would_prove():
 def test_bad_input_to_exact_instant(kwargs, words):
     with pytest.raises((TypeError, ValueError), match=f"^exact_instant: {words}"):
         exact_instant(**kwargs)
+
+
+def test_a_huge_order_is_refused_rather_than_run_for_ever():
+    with pytest.raises(ValueError, match="order must be a whole number 0 to 10"):
+        exact_instant(t, angles=[sp.Function("a")(t)], rng=random.Random(0), order=10**9)

@@ -17,7 +17,7 @@ import warnings
 import numpy as np
 import pytest
 import sympy as sp
-from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
@@ -85,40 +85,8 @@ def has_sympy(value) -> bool:
     return isinstance(value, (sp.Basic, sp.MatrixBase))
 
 
-def known_bug(func: str, arguments: dict) -> bool:
-    """Inputs of a bug reported to the lead, each pinned by a strict xfail test at the end;
-    when it is fixed, that test fails: remove its marker and its line here."""
-    if func == "vee" and isinstance(arguments["W"], (list, tuple)):
-        return has_sympy(arguments["W"])  # test_vee_reads_a_symbolic_list_cleanly
-    if func == "angular_velocity":
-        return isinstance(arguments["simplify"], np.ndarray)  # test_..._simplify_is_checked
-    if func == "reduce_trig":
-        return not sized(arguments["unit_axis"])  # test_reduce_trig_checks_unit_axis
-    if func == "exact_instant":
-        order = arguments["order"]  # a huge order is not wrong, only endless: not tried
-        huge = isinstance(order, int) and order > 5
-        return huge or not (iterable(arguments["functions"]) and iterable(arguments["angles"]))
-    return False
-
-
-def sized(value) -> bool:
-    try:
-        return value is None or len(value) >= 0
-    except TypeError:
-        return False
-
-
-def iterable(value) -> bool:
-    try:
-        iter(value)
-    except TypeError:
-        return False
-    return True
-
-
 def call(func: str, arguments: dict):
     """The result, or None after a clear error; any other exception or warning fails."""
-    assume(not known_bug(func, arguments))
     with warnings.catch_warnings():
         warnings.simplefilter("error", RuntimeWarning)  # a silent overflow or 0/0
         try:
@@ -250,31 +218,19 @@ def test_every_exercise_has_a_check():
 # Inputs that are finite but beyond what float arithmetic holds in intermediate steps.
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="rotation_matrix normalises with |axis|^2, which overflows beyond ~1e154: the axis "
-    "becomes 0 and cos(phi) I comes back, not a rotation (fix: divide by max|axis| first)",
-)
 def test_a_huge_axis_still_gives_a_rotation():
     assert_sound("rotation_matrix", rotkin.rotation_matrix([1e200, 1e200, 0], 0.5))
 
 
-@pytest.mark.xfail(
-    strict=True,
-    raises=ValueError,
-    reason="rotation_matrix calls a tiny nonzero axis (|axis|^2 underflows) the zero vector",
-)
 def test_a_tiny_axis_still_gives_a_rotation():
     assert_sound("rotation_matrix", rotkin.rotation_matrix([1e-200, 0, 0], 0.5))
 
 
-@pytest.mark.xfail(strict=True, raises=ZeroDivisionError, reason="sympy.Matrix([[], x]) raises it")
 def test_vee_reads_a_symbolic_list_cleanly():
     with pytest.raises(ValueError, match="^vee: W "):
         rotkin.vee([[], x])
 
 
-@pytest.mark.xfail(strict=True, reason="sympy.Matrix of non-expressions warns (deprecated)")
 def test_vee_reads_a_symbolic_list_without_a_warning():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
@@ -282,19 +238,16 @@ def test_vee_reads_a_symbolic_list_without_a_warning():
             rotkin.vee([sp.Eq(x, 1)])
 
 
-@pytest.mark.xfail(strict=True, reason="`if simplify:` on an array: numpy's own ValueError")
 def test_angular_velocity_simplify_is_checked():
     with pytest.raises((TypeError, ValueError), match="^angular_velocity: simplify"):
         rotkin.angular_velocity(sp.eye(3), t, simplify=np.array([1, 2]))
 
 
-@pytest.mark.xfail(strict=True, reason="len(unit_axis) fails first, with its own message")
 def test_reduce_trig_checks_unit_axis():
     with pytest.raises(TypeError, match="^reduce_trig: unit_axis"):
         rotkin.reduce_trig(sp.sin(x) ** 2, unit_axis=0.5)
 
 
-@pytest.mark.xfail(strict=True, reason="iterating over None fails first, with its own message")
 def test_exact_instant_checks_functions_and_angles():
     with pytest.raises(TypeError, match="^exact_instant: angles"):
         rotkin.exact_instant(t, angles=None, rng=random.Random(0))

@@ -129,12 +129,14 @@ def symbolic_vector(func: str, name: str, value) -> sp.Matrix:
 
 
 def symbolic_matrix(func: str, name: str, value) -> sp.Matrix:
-    """A checked 3x3 sympy Matrix."""
+    """A checked 3x3 sympy Matrix, from a Matrix or from 3 rows of 3 entries."""
     if isinstance(value, (list, tuple)):
-        try:
-            value = sp.Matrix(value)
-        except (ValueError, TypeError, sp.SympifyError) as err:
-            raise ValueError(f"{func}: {name} must be a 3x3 matrix ({err})") from None
+        if len(value) != 3 or not all(
+            isinstance(row, (list, tuple)) and len(row) == 3 for row in value
+        ):
+            raise ValueError(f"{func}: {name} must be 3x3 (3 rows of 3 entries)")
+        entries = [_check_symbolic_entry(func, name, v) for row in value for v in row]
+        return sp.Matrix(3, 3, entries)
     if not isinstance(value, sp.MatrixBase):
         raise TypeError(f"{func}: {name} must be a 3x3 sympy Matrix; got {type(value).__name__}")
     if value.shape != (3, 3):

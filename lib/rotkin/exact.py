@@ -41,7 +41,11 @@ def reduce_trig(expr, unit_axis=None):
         raise TypeError(f"reduce_trig: expr must be a sympy expression; got {expr!r}")
     relations = []
     if unit_axis is not None:
-        if len(unit_axis) != 3 or not all(isinstance(c, sp.Symbol) for c in unit_axis):
+        if (
+            not isinstance(unit_axis, (list, tuple))
+            or len(unit_axis) != 3
+            or not all(isinstance(c, sp.Symbol) for c in unit_axis)
+        ):
             raise TypeError(
                 f"reduce_trig: unit_axis must be three sympy symbols (C_x, C_y, C_z); "
                 f"got {unit_axis!r}"
@@ -73,8 +77,8 @@ def _rational(rng: random.Random) -> sp.Rational:
 def exact_instant(t, functions=(), angles=(), *, rng, order=2):
     """A random exact instant, as a dict for ``expr.xreplace(...)``.
 
-    Each function of ``functions`` (e.g. ``x(t)``) and its derivatives up to ``order`` get
-    random fractions; each angle of ``angles`` gets random fractions for its derivatives, and
+    Each function of ``functions`` (e.g. ``x(t)``) and its derivatives up to ``order`` (at most 10)
+    get random fractions; each angle of ``angles`` gets random fractions for its derivatives, and
     for cos and sin a rational point on the unit circle ((1-u^2)/(1+u^2), 2u/(1+u^2)), so
     sin^2 + cos^2 = 1 still holds. An angle must appear only inside sin, cos and
     derivatives. ``rng`` is a ``random.Random`` with a fixed seed, so every run checks the
@@ -91,9 +95,14 @@ def exact_instant(t, functions=(), angles=(), *, rng, order=2):
         raise TypeError(f"exact_instant: t must be a sympy Symbol; got {t!r}")
     if not isinstance(rng, random.Random):
         raise TypeError("exact_instant: rng must be a random.Random (give it a fixed seed)")
-    if isinstance(order, bool) or not isinstance(order, int) or order < 0:
-        raise ValueError(f"exact_instant: order must be a whole number >= 0; got {order!r}")
+    if isinstance(order, bool) or not isinstance(order, int) or not 0 <= order <= 10:
+        # kinematics needs two derivatives; a huge order would only run for ever
+        raise ValueError(f"exact_instant: order must be a whole number 0 to 10; got {order!r}")
     for name, group in (("functions", functions), ("angles", angles)):
+        if not isinstance(group, (list, tuple)):
+            raise TypeError(
+                f"exact_instant: {name} must be a list of functions of t; got {group!r}"
+            )
         for f in group:
             if not (isinstance(f, sp.Expr) and f.has(t)):
                 raise TypeError(f"exact_instant: {name} must be functions of t; got {f!r}")

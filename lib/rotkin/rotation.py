@@ -127,11 +127,14 @@ def rotation_matrix(axis, angle):
         return _symbolic_rotation(axis, angle)
     e = numeric_array("rotation_matrix", "axis", axis, (3,))
     phi = numeric_array("rotation_matrix", "angle", angle, ())
-    norm = np.sqrt(np.einsum("...i,...i->...", e, e))
-    if np.any(norm == 0):
+    # scale by the largest component first, so that |axis|^2 neither overflows (1e200)
+    # nor underflows (1e-200) on the way to the unit vector
+    biggest = np.abs(e).max(axis=-1, keepdims=True)
+    if np.any(biggest == 0):
         raise ValueError("rotation_matrix: axis is the zero vector, which has no direction")
     batch = broadcast_batch("rotation_matrix", {"axis": e.shape[:-1], "angle": phi.shape})
-    e = e / norm[..., None]
+    e = e / biggest
+    e = e / np.sqrt(np.einsum("...i,...i->...", e, e))[..., None]
     x, y, z = e[..., 0], e[..., 1], e[..., 2]
     c, s = np.cos(phi), np.sin(phi)
     V = 1.0 - c
@@ -205,6 +208,8 @@ def angular_velocity(R, t, *, simplify=True):
             "use finite differences, e.g. vee((R(t+h) - R(t-h)) / (2h) @ R(t).T)"
         )
     R = symbolic_matrix("angular_velocity", "R", R)
+    if not isinstance(simplify, bool):
+        raise TypeError(f"angular_velocity: simplify must be True or False; got {simplify!r}")
     if not isinstance(t, sp.Symbol):
         raise TypeError(f"angular_velocity: t must be a sympy Symbol; got {t!r}")
     W = R.diff(t) * R.T
