@@ -424,6 +424,9 @@ def test_malformed_messages_say_what_is_wrong():
     assert "theta.diff(t)" in checks.exercise_9([sp.Symbol("theta_ddot"), 0, 0]).message
     constant_Omega = [e.subs(Om, sp.Symbol("Omega")).doit() for e in a_9]
     assert checks.exercise_9(constant_Omega).hint_name == "forgot_euler"
+    # an axis-dependent trace names the C's it still holds, and only those
+    message = checks.exercise_2(3 * sp.cos(phi) + Cy**2 * (1 - sp.cos(phi))).message
+    assert "still holds C_y after" in message
     plain_theta = [e.subs(th, sp.Symbol("theta")) for e in a_9]  # unevaluated rates of it
     message = checks.exercise_9(plain_theta).message
     assert "plain symbol theta" in message and 'sp.Function("theta")(t)' not in message

@@ -554,9 +554,11 @@ def _reduce_on_unit_axis(ex: _Exercise, answer):
         return answer, None
     names = ", ".join(ex.axis_symbols)
     reduced = [reduce_trig(e, unit_axis=axis) for e in entries]
-    if any(e.free_symbols & set(axis) for e in reduced):
+    left = set().union(*(e.free_symbols & set(axis) for e in reduced))
+    if left:
+        held = ", ".join(c for c in ex.axis_symbols if _canonical_symbol(c) in left)
         hint = (
-            f"your answer depends on the axis: it still holds {names} after using "
+            f"your answer depends on the axis: it still holds {held} after using "
             f"{' + '.join(f'{c}²' for c in ex.axis_symbols)} = 1, so it is not the same for "
             "every unit axis. Check each term against the note's formula."
         )
