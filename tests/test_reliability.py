@@ -79,12 +79,6 @@ GARBAGE = st.recursive(
 SLOW = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 
-def has_sympy(value) -> bool:
-    if isinstance(value, (list, tuple)):
-        return any(has_sympy(v) for v in value)
-    return isinstance(value, (sp.Basic, sp.MatrixBase))
-
-
 def call(func: str, arguments: dict):
     """The result, or None after a clear error; any other exception or warning fails."""
     with warnings.catch_warnings():
@@ -214,8 +208,8 @@ def test_every_exercise_has_a_check():
     assert [int(n.rsplit("_", 1)[1]) for n in CHECKS] == list(range(1, len(CHECKS) + 1))
 
 
-# ----------------------------------------------------------------------------- overflow
-# Inputs that are finite but beyond what float arithmetic holds in intermediate steps.
+# ----------------------------------------------------------------------------- found
+# What the tests above once found (fixed since): each stays as a plain regression test.
 
 
 def test_a_huge_axis_still_gives_a_rotation():
