@@ -349,6 +349,9 @@ def batch_row(op: str, n: int, repeats: int, loop_n: int, loop, summary: list) -
     try:
         scipy_rotation = operation("scipy_rotation")
     except ImportError:
+        summary.append(
+            [f"`rotation_matrix` {n:.0e} pairs vs scipy", "≤ 2×", "scipy not installed", "—"]
+        )
         return row + ["scipy not installed", "", ""]
     from scipy.spatial.transform import Rotation
 
