@@ -127,31 +127,32 @@ def rotation_matrix(axis, angle):
         return _symbolic_rotation(axis, angle)
     e = numeric_array("rotation_matrix", "axis", axis, (3,))
     phi = numeric_array("rotation_matrix", "angle", angle, ())
+    batch = broadcast_batch("rotation_matrix", {"axis": e.shape[:-1], "angle": phi.shape})
+    x, y, z = np.moveaxis(e, -1, 0).copy()  # each component contiguous: faster below
     # scale by the largest component first, so that |axis|^2 neither overflows (1e200)
     # nor underflows (1e-200) on the way to the unit vector
-    biggest = np.abs(e).max(axis=-1, keepdims=True)
+    biggest = np.maximum(np.maximum(np.abs(x), np.abs(y)), np.abs(z))
     if np.any(biggest == 0):
         raise ValueError("rotation_matrix: axis is the zero vector, which has no direction")
-    batch = broadcast_batch("rotation_matrix", {"axis": e.shape[:-1], "angle": phi.shape})
-    e = e / biggest
-    e = e / np.sqrt(np.einsum("...i,...i->...", e, e))[..., None]
-    x, y, z = e[..., 0], e[..., 1], e[..., 2]
+    x, y, z = x / biggest, y / biggest, z / biggest
+    length = np.sqrt(x * x + y * y + z * z)
+    x, y, z = x / length, y / length, z / length
     c, s = np.cos(phi), np.sin(phi)
     V = 1.0 - c
-    out = np.empty(batch + (3, 3))
+    out = np.empty((3, 3) + batch)  # entry planes first, moved to the end at return
     # each entry exactly as the note writes it
     xV, yV, zV = x * V, y * V, z * V
     xs, ys, zs = x * s, y * s, z * s
-    out[..., 0, 0] = c + x * xV
-    out[..., 0, 1] = y * xV - zs
-    out[..., 0, 2] = z * xV + ys
-    out[..., 1, 0] = y * xV + zs
-    out[..., 1, 1] = c + y * yV
-    out[..., 1, 2] = z * yV - xs
-    out[..., 2, 0] = z * xV - ys
-    out[..., 2, 1] = z * yV + xs
-    out[..., 2, 2] = c + z * zV
-    return out
+    out[0, 0] = c + x * xV
+    out[0, 1] = y * xV - zs
+    out[0, 2] = z * xV + ys
+    out[1, 0] = y * xV + zs
+    out[1, 1] = c + y * yV
+    out[1, 2] = z * yV - xs
+    out[2, 0] = z * xV - ys
+    out[2, 1] = z * yV + xs
+    out[2, 2] = c + z * zV
+    return np.ascontiguousarray(np.moveaxis(out, (0, 1), (-2, -1)))
 
 
 def _symbolic_rotation(axis, angle) -> sp.Matrix:
