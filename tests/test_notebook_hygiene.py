@@ -70,6 +70,15 @@ def test_no_stored_errors(nb):
                 assert out.name != "stderr", f"code cell {i}: stored stderr {out.text[:200]!r}"
 
 
+def test_streams_are_stored_whole(nb):
+    """Prints split into pieces at random points would make regeneration non-deterministic."""
+    for i, cell in enumerate(code_cells(nb)):
+        kinds = [out.output_type for out in cell.outputs]
+        for a, b in zip(cell.outputs, cell.outputs[1:], strict=False):
+            split = a.output_type == b.output_type == "stream" and a.name == b.name
+            assert not split, f"code cell {i}: a {a.name} stream stored in pieces {kinds}"
+
+
 def test_no_timing_metadata(nb):
     for i, cell in enumerate(code_cells(nb)):
         assert "execution" not in cell.metadata, f"code cell {i}: timing metadata stored"
