@@ -330,6 +330,39 @@ def test_an_unknown_wrong_answer_gets_the_general_hint_and_what_already_agrees()
     assert "None of the columns" in checks.exercise_1(np.eye(3) * 2).message
 
 
+# the notebook each exercise practises, as 06's table lists it
+PRACTISED_IN = {1: "01", 2: "01", 3: "02", 4: "02", 5: "03", 6: "03"}
+PRACTISED_IN |= {7: "04", 8: "04", 9: "04", 10: "05", 11: "05", 12: "04-05"}
+
+
+def test_every_hint_about_the_working_names_the_notebook_to_revisit():
+    """06 says "the hint names the notebook to revisit": so does each, but the typing one."""
+    for number, answer, hint_name in MISTAKES:
+        hint = checks.check(number, answer).message.split("Hint: ", 1)[1]
+        if hint_name == "rounded":
+            assert "notebook" not in hint, hint
+        else:
+            assert f"notebook {PRACTISED_IN[number]}" in hint or (
+                f"notebooks {PRACTISED_IN[number]}" in hint
+            ), (number, hint)
+    assert "Revisit notebook 01." in checks.exercise_2(3).message  # a constant
+
+
+@pytest.mark.parametrize(
+    "answer, parts",
+    [
+        (round(d_12, 3), 1000),  # 0.018 for 0.01798...: off by 1.1e-3, not "1 part in 100"
+        (d_12 * (1 + 5e-3), 100),
+        (d_12 * (1 + 3e-4), 10000),
+        (d_12 * (1 + 2e-6), 100000),  # never "1 part in 10^6": it missed 1e-6
+    ],
+)
+def test_a_close_answer_is_told_how_closely_it_agrees(answer, parts):
+    result = checks.exercise_12(answer)
+    assert result.hint_name == "rounded", result.message
+    assert f"agrees to about 1 part in {parts}, but not to 1e-06" in result.message
+
+
 # ----------------------------------------------------------------------------- unanswered
 
 

@@ -11,7 +11,8 @@ verdict:
 * ``unanswered``: the answer is still ``None`` (or ``...``);
 * ``correct``;
 * ``incorrect``: "not yet", with a hint named by ``hint_name`` when the answer matches a
-  known mistake (the hint says what went wrong, never the expected value);
+  known mistake (the hint says what went wrong and names the notebook to revisit, never
+  the expected value);
 * ``malformed``: the answer cannot be read as what the exercise asks for (a string, the
   wrong length, NaN, a sympy expression with symbols where a number is asked...).
 
@@ -71,7 +72,8 @@ __all__ = [
 #: relative tolerance of every numeric comparison (of the expected answer's size)
 RTOL = 1e-6
 #: within this (but not RTOL) of the expected answer: the "rounded" hint; within ROUGH_RTOL,
-#: the same hint at "1 part in 100" (an answer typed to two or three figures)
+#: the same hint (an answer typed to two or three figures); the hint says how closely the
+#: answer agrees, "1 part in 10^k" with k = -log10(relative error) rounded
 ROUNDED_RTOL = 1e-3
 ROUGH_RTOL = 1e-2
 #: the random rational points at which expressions are compared
@@ -492,13 +494,11 @@ def _judge_quietly(ex: _Exercise, answer) -> CheckResult:
             if verdict is not None:
                 return _incorrect(n, compare, verdict)
         if ex.kind == "expression" and not answer.free_symbols and ex.expected.free_symbols:
-            return CheckResult(
-                n,
-                "incorrect",
-                f"Exercise {n}: not yet ✗ ({compare}).\nHint: your answer is a constant, but "
-                f"the answer depends on {', '.join([*ex.symbols, *ex.functions])}.",
-                "constant",
+            hint = (
+                "your answer is a constant, but the answer depends on "
+                f"{', '.join([*ex.symbols, *ex.functions])}."
             )
+            return _incorrect(n, compare, _Target("constant", None, hint))
         if _equal_symbolic(ex, answer, ex.expected):
             return CheckResult(n, "correct", f"Exercise {n}: correct ✓ ({compare}).")
         for mistake in ex.mistakes:
@@ -517,7 +517,7 @@ def _judge_quietly(ex: _Exercise, answer) -> CheckResult:
             return _incorrect(n, compare, mistake)
     for rtol in (ROUNDED_RTOL, ROUGH_RTOL):
         if _close(answer, ex.expected, scale, rtol):
-            return _incorrect(n, compare, _rounded(rtol))
+            return _incorrect(n, compare, _rounded(_relative_gap(answer, ex.expected, scale)))
         # a rounded mistaken answer is still that mistake: the nearest one, relative to its
         # own size (a mistake in the units can be 1000 times smaller than the answer)
         gaps = [_relative_gap(answer, m.value, scale) for m in ex.mistakes]
@@ -536,11 +536,25 @@ def _relative_gap(answer: np.ndarray, target, scale: float) -> float:
     return float(np.linalg.norm(answer - target)) / size
 
 
-def _rounded(rtol: float) -> _Target:
+def _agreement(gap: float) -> int:
+    """How closely an answer agrees, as 10^k in "1 part in 10^k", for a relative gap.
+
+    k is -log10(gap) rounded, so 1.1e-3 is "1 part in 1000"; it stays below the k of RTOL,
+    which the answer missed.
+
+    >>> [_agreement(g) for g in (1.1e-3, 4e-3, 9e-3, 2e-6)]
+    [1000, 100, 100, 100000]
+    """
+    k = round(-math.log10(gap))
+    return 10 ** min(max(k, 1), round(-math.log10(RTOL)) - 1)
+
+
+def _rounded(gap: float) -> _Target:
+    """The "rounded" hint for an answer off by ``gap``, relative to the expected size."""
     return _Target(
         "rounded",
         None,
-        f"close: your answer agrees to about 1 part in {1 / rtol:g}, but not to {RTOL:g}. "
+        f"close: your answer agrees to about 1 part in {_agreement(gap)}, but not to {RTOL:g}. "
         "Did you type a rounded number, or use a constant other than the one the statement "
         "gives? Compute it in Python and assign the result itself.",
     )
@@ -574,11 +588,29 @@ def _reduce_on_unit_axis(ex: _Exercise, answer):
     return reduced, None
 
 
+#: exercise number -> the notebook it practises, which a hint about the working names
+PRACTISES = MappingProxyType(
+    {
+        **dict.fromkeys((1, 2), "notebook 01"),
+        **dict.fromkeys((3, 4), "notebook 02"),
+        **dict.fromkeys((5, 6), "notebook 03"),
+        **dict.fromkeys((7, 8, 9), "notebook 04"),
+        **dict.fromkeys((10, 11), "notebook 05"),
+        12: "notebooks 04-05",
+    }
+)
+
+
 def _incorrect(n: int, compare: str, mistake: _Target) -> CheckResult:
+    """The verdict for a named mistake; its hint ends by naming the notebook to revisit
+    (all but the "rounded" one, which is about typing, not about the working)."""
+    hint = mistake.hint
+    if mistake.hint_name != "rounded" and "notebook" not in hint:
+        hint = f"{hint} Revisit {PRACTISES[n]}."
     return CheckResult(
         n,
         "incorrect",
-        f"Exercise {n}: not yet ✗ ({compare}).\nHint: {mistake.hint}",
+        f"Exercise {n}: not yet ✗ ({compare}).\nHint: {hint}",
         mistake.hint_name,
     )
 
