@@ -64,7 +64,12 @@ def reduce_trig(expr, unit_axis=None):
     # in turn gives the unique remainder: zero exactly when the identity holds
     for variable, relation in relations:
         try:
-            expr = sp.rem(expr, relation, variable)
+            # naming every generator lets sympy divide in a polynomial ring (several times
+            # faster than over general expressions); the main variable goes first
+            gens = sp.Poly(relation).gens
+            if not expr.is_number:
+                gens += tuple(g for g in sp.Poly(expr).gens if g not in gens)
+            expr = sp.rem(expr, relation, variable, *(g for g in gens if g != variable))
         except sp.PolynomialError:  # under a root or in a denominator: leave it
             pass
     return sp.expand(expr).xreplace(back)
