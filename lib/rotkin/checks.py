@@ -89,7 +89,7 @@ WIDTH = 88
 # The numbers the exercise statements give, in the units they give them.
 
 DIAGONAL_DATA = MappingProxyType({"axis": (1, 1, 1), "phi_deg": 120})
-FIRST_ORDER_DATA = MappingProxyType({"Omega_deg_s": 5.0, "epsilon": 1e-6})
+FIRST_ORDER_DATA = MappingProxyType({"omega_deg_s": 5.0, "epsilon": 1e-6})
 ANTENNA_DATA = MappingProxyType({"Omega_deg_s": 5.0, "spin_rpm": 24.0, "rake_deg": 15.0})
 MERRY_GO_ROUND_DATA = MappingProxyType(
     {"rate_rpm": 6.0, "alpha": 0.05, "radius": 2.5, "walk_speed": 1.2}
@@ -756,7 +756,7 @@ def _exercise_3() -> _Exercise:
 @functools.cache
 def _exercise_4() -> _Exercise:
     eps = FIRST_ORDER_DATA["epsilon"]
-    omega = math.radians(FIRST_ORDER_DATA["Omega_deg_s"])
+    omega = math.radians(FIRST_ORDER_DATA["omega_deg_s"])
     dt = math.acos(1 - eps) / omega  # the largest error entry is 1 - cos(omega dt)
     return _Exercise(
         4,
@@ -765,7 +765,7 @@ def _exercise_4() -> _Exercise:
         (
             _Target(
                 "units",
-                np.float64(math.acos(1 - eps) / FIRST_ORDER_DATA["Omega_deg_s"]),
+                np.float64(math.acos(1 - eps) / FIRST_ORDER_DATA["omega_deg_s"]),
                 "the turn rate 5°/s was used as if it were 5 rad/s; convert it to rad/s first.",
             ),
             _Target(
