@@ -177,3 +177,13 @@ def test_anything_either_works_finitely_or_raises_clearly(values):
         assert str(err).startswith("skew: w ")
     else:
         assert np.all(np.isfinite(W)) and W.shape == (3, 3)
+
+
+@pytest.mark.parametrize("func", VALID)
+def test_inputs_are_never_written_to(func):
+    """Float arrays are used without a copy, so no function may write into them."""
+    args = {name: np.array(value, dtype=float) for name, value in VALID[func].items()}
+    before = {name: value.copy() for name, value in args.items()}
+    getattr(rotkin, func)(**args)
+    for name, value in args.items():
+        assert np.array_equal(value, before[name]), f"{func} changed its argument {name}"

@@ -166,7 +166,7 @@ def numeric_array(func: str, name: str, value, trailing: tuple[int, ...]) -> np.
             (v for v in raw.ravel() if not isinstance(v, (numbers.Real, np.number))), raw.dtype
         )
         raise TypeError(f"{func}: {name} holds {bad!r}, which is not a number")
-    array = raw.astype(float)
+    array = raw.astype(float, copy=False)  # no copy of a float array: nothing here writes to it
     if array.ndim < len(trailing) or array.shape[array.ndim - len(trailing) :] != trailing:
         want = "(..., " + ", ".join(map(str, trailing)) + ")" if trailing else "()"
         raise ValueError(f"{func}: {name} must have shape {want}; got shape {array.shape}")
