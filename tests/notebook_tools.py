@@ -4,6 +4,7 @@ how to execute one exactly as the stored outputs were made."""
 from __future__ import annotations
 
 import os
+import subprocess
 from pathlib import Path
 
 import nbformat
@@ -40,7 +41,9 @@ def execute(path: Path, timeout: int = 600) -> nbformat.NotebookNode:
         coalesce_streams=True,
         resources={"metadata": {"path": str(path.parent)}},
     )
-    client.execute()
+    # the kernel process's own stderr carries only start-up noise (ipykernel warns that it runs
+    # over TCP); what cells write to stderr comes back through the client and is stored
+    client.execute(stderr=subprocess.DEVNULL)
     drop_live_widgets(nb)
     nb.metadata["kernelspec"] = {
         "display_name": "Python 3 (ipykernel)",
