@@ -34,15 +34,8 @@ VALID = {
         "alpha": ZERO,
         "a_origin": ZERO,
     },
-    "acceleration_terms": {
-        "r": V,
-        "v_rel": ZERO,
-        "a_rel": ZERO,
-        "omega": [0, 0, 1.0],
-        "alpha": ZERO,
-        "a_origin": ZERO,
-    },
 }
+VALID["acceleration_terms"] = VALID["absolute_acceleration"]  # the same arguments
 
 SCALARS = {("rotation_matrix", "angle")}
 MATRICES = {("vee", "W")}
