@@ -210,6 +210,9 @@ def test_vee_of_float_matrices_allows_rounding_only():
     assert vee(W) == sp.Matrix([0, 0, 0.3])
     with pytest.raises(ValueError, match="not skew-symmetric"):
         vee(sp.Matrix([[0, -0.3, 0], [0.4, 0, 0], [0, 0, 0]]))
+    for atol in ("1e-9", -1):  # refused by name, as for numeric W
+        with pytest.raises(ValueError, match="^vee: atol must be a non-negative"):
+            vee(W, atol=atol)
 
 
 def test_angular_velocity_of_three_rotations_is_reduced():

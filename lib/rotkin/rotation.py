@@ -59,8 +59,8 @@ def vee(W, *, atol=1e-9):
 
     ``W`` must be skew-symmetric (W + W^T = 0). A numeric ``W`` (shape ``(..., 3, 3)``) may
     miss that by ``atol`` times its largest entry (at least 1); a symbolic one must be
-    exactly skew-symmetric. Anything else is refused with a ``ValueError`` rather than
-    quietly symmetrised.
+    exactly skew-symmetric, except that a pair of float entries may miss it by ``atol``.
+    Anything else is refused with a ``ValueError`` rather than quietly symmetrised.
 
     >>> vee(skew([1.0, 2.0, 3.0]))
     array([1., 2., 3.])
@@ -71,6 +71,9 @@ def vee(W, *, atol=1e-9):
     [2],
     [3]])
     """
+    # checked first: a symbolic W of floats uses it too
+    if not isinstance(atol, (int, float)) or not np.isfinite(atol) or atol < 0:
+        raise ValueError(f"vee: atol must be a non-negative finite number; got {atol!r}")
     if is_symbolic("vee", W=W):
         W = symbolic_matrix("vee", "W", W)
         for i, j in ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)):
@@ -83,8 +86,6 @@ def vee(W, *, atol=1e-9):
                 )
         return sp.Matrix([W[2, 1], W[0, 2], W[1, 0]])
     W = numeric_array("vee", "W", W, (3, 3))
-    if not isinstance(atol, (int, float)) or not np.isfinite(atol) or atol < 0:
-        raise ValueError(f"vee: atol must be a non-negative finite number; got {atol!r}")
     gap = np.abs(W + np.swapaxes(W, -1, -2)).max(axis=(-2, -1))
     scale = np.maximum(np.abs(W).max(axis=(-2, -1)), 1.0)
     if np.any(gap > atol * scale):
