@@ -87,6 +87,14 @@ def _scalar(func: str, name: str, value) -> float:
     return float(numeric_array(func, name, value, ()))
 
 
+def _one_vector(func: str, name: str, value) -> np.ndarray:
+    """One checked 3-vector (a batch of them is refused: one instant, one helicopter)."""
+    vector = numeric_array(func, name, value, (3,))
+    if vector.shape != (3,):
+        raise ValueError(f"{func}: {name} must be one 3-vector; got shape {vector.shape}")
+    return vector
+
+
 def _positive(func: str, name: str, value) -> float:
     value = _scalar(func, name, value)
     if value <= 0:
@@ -152,17 +160,13 @@ def boat_scene(speed, turn_rate, r_AB, v_rel, a_rel, a_B=None) -> BoatScene:
     func = "boat_scene"
     speed = _scalar(func, "speed", speed)
     turn_rate = _scalar(func, "turn_rate", turn_rate)
-    vectors = {"r_AB": r_AB, "v_rel": v_rel, "a_rel": a_rel}
-    r_AB, v_rel, a_rel = (numeric_array(func, n, v, (3,)) for n, v in vectors.items())
-    for name, value in zip(vectors, (r_AB, v_rel, a_rel), strict=True):
-        if value.shape != (3,):
-            raise ValueError(f"{func}: {name} must be one 3-vector; got shape {value.shape}")
+    r_AB = _one_vector(func, "r_AB", r_AB)
+    v_rel = _one_vector(func, "v_rel", v_rel)
+    a_rel = _one_vector(func, "a_rel", a_rel)
     if a_B is None:
         a_B = np.array([0.0, speed * turn_rate, 0.0])
     else:
-        a_B = numeric_array(func, "a_B", a_B, (3,))
-        if a_B.shape != (3,):
-            raise ValueError(f"{func}: a_B must be one 3-vector; got shape {a_B.shape}")
+        a_B = _one_vector(func, "a_B", a_B)
     return BoatScene(speed, turn_rate, r_AB, v_rel, a_rel, a_B)
 
 
