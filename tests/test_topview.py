@@ -154,6 +154,18 @@ def test_scene_refuses_bad_input(changes, error, words):
             ValueError,
             "v_rel",
         ),
+        (
+            topview.helicopter_path,
+            (1.0, None, 0.1, [1, 2, 3], [0, 0, 0], [0, 0, 0]),
+            TypeError,
+            "^helicopter_path: speed ",
+        ),
+        (
+            topview.helicopter_path,
+            ([0.0, 1.0], 15, 0.1, [[1, 2, 3]] * 3, [0, 0, 0], [0, 0, 0]),
+            ValueError,
+            "^helicopter_path: r_AB must be one 3-vector",
+        ),
     ],
 )
 def test_motion_refuses_bad_input(func, args, error, words):

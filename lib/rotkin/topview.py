@@ -209,11 +209,13 @@ def helicopter_path(t, speed, turn_rate, r_AB, v_rel, a_rel):
     """
     func = "helicopter_path"
     t = numeric_array(func, "t", t, ())
+    # checked here, so that an error names this function, not boat_motion
+    speed = _scalar(func, "speed", speed)
+    turn_rate = _scalar(func, "turn_rate", turn_rate)
+    r0 = _one_vector(func, "r_AB", r_AB)
+    v0 = _one_vector(func, "v_rel", v_rel)
+    a0 = _one_vector(func, "a_rel", a_rel)
     r_B, theta = boat_motion(t, speed, turn_rate)
-    r0, v0, a0 = (
-        numeric_array(func, name, value, (3,))
-        for name, value in (("r_AB", r_AB), ("v_rel", v_rel), ("a_rel", a_rel))
-    )
     tt = t[..., None]
     r_rel = r0 + v0 * tt + 0.5 * a0 * tt**2
     R = rotation_matrix([0.0, 0.0, 1.0], theta)
