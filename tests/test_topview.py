@@ -146,7 +146,7 @@ def test_scene_refuses_bad_input(changes, error, words):
 @pytest.mark.parametrize(
     ("func", "args", "error", "words"),
     [
-        (topview.boat_motion, ("1", 15, 0.1), TypeError, "t"),
+        (topview.boat_motion, ("1", 15, 0.1), TypeError, "^boat_motion: t "),
         (topview.boat_motion, (1.0, None, 0.1), TypeError, "speed"),
         (
             topview.helicopter_path,
