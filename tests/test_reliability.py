@@ -1,5 +1,5 @@
 """Garbage in, never a wrong number out: hypothesis feeds every public rotkin function (and
-every exercise check of rotkin.checks, once it exists) arguments of every kind.
+every exercise check of rotkin.checks) arguments of every kind.
 
 tests/test_inputs.py spoils each argument in the ways one can list by hand; here hypothesis
 makes up the rest (nested and ragged lists, arrays of any shape and dtype, sympy objects,
@@ -10,7 +10,6 @@ rotation_matrix); an exercise check must never raise and never call garbage corr
 
 from __future__ import annotations
 
-import importlib
 import random
 import warnings
 
@@ -22,6 +21,7 @@ from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
 import rotkin
+from rotkin import checks
 from test_inputs import VALID
 
 t, x = sp.symbols("t x")
@@ -152,21 +152,10 @@ def test_batches_of_any_shape_broadcast_or_are_refused_by_name(func, data):
 # ----------------------------------------------------------------------------- checks
 
 
-def optional_module(name: str):
-    try:
-        return importlib.import_module(name)
-    except ModuleNotFoundError as err:
-        if err.name != name:
-            raise
-        return None
-
-
-checks = optional_module("rotkin.checks")
 CHECKS = sorted(
-    (name for name in getattr(checks, "__all__", []) if name.startswith("exercise_")),
+    (name for name in checks.__all__ if name.startswith("exercise_")),
     key=lambda name: int(name.rsplit("_", 1)[1]),
 )
-needs_checks = pytest.mark.skipif(checks is None, reason="rotkin.checks is not built yet")
 
 # answers that no exercise can take: the check must say "malformed", not "not yet"
 MALFORMED = (
@@ -177,8 +166,7 @@ MALFORMED = (
 )
 
 
-@needs_checks
-@pytest.mark.parametrize("name", CHECKS or ["none"])
+@pytest.mark.parametrize("name", CHECKS)
 @SLOW
 @given(answer=GARBAGE)
 def test_a_check_given_garbage_answers_and_never_raises(name, answer):
@@ -192,8 +180,7 @@ def test_a_check_given_garbage_answers_and_never_raises(name, answer):
     assert "Traceback" not in str(result)
 
 
-@needs_checks
-@pytest.mark.parametrize("name", CHECKS or ["none"])
+@pytest.mark.parametrize("name", CHECKS)
 @SLOW
 @given(answer=MALFORMED)
 def test_a_check_calls_a_malformed_answer_malformed(name, answer):
@@ -202,7 +189,6 @@ def test_a_check_calls_a_malformed_answer_malformed(name, answer):
     assert "asks for" in str(result), result  # it says what the exercise wants
 
 
-@needs_checks
 def test_every_exercise_has_a_check():
     assert CHECKS, "rotkin.checks exports no exercise_N function"
     assert [int(n.rsplit("_", 1)[1]) for n in CHECKS] == list(range(1, len(CHECKS) + 1))
