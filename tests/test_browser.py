@@ -34,11 +34,10 @@ from browser.lab import (
     wait_for_math,
     wait_idle,
 )
-from notebook_tools import ROOT
+from notebook_tools import NOTEBOOKS
 
 pytestmark = pytest.mark.browser
 
-NOTEBOOKS = ROOT / "notebooks"
 START = "00_start_here.ipynb"
 BOAT = "05_boat_and_helicopter.ipynb"
 #: a code cell that builds the explorer (rotkin.explorer wraps ipywidgets)
