@@ -174,7 +174,7 @@ def boat_motion(t, speed, turn_rate):
     """The boat's position r_B(t) (m) and heading theta(t) (rad) on the fixed axes.
 
     The boat is at the origin heading along +x at t = 0 and keeps a constant ``speed`` (m/s)
-    and ``turn_rate`` (rad/s): it runs on a circle of radius speed / turn_rate about the
+    and ``turn_rate`` (rad/s): it runs on a circle of radius |speed / turn_rate| about the
     centre (0, speed / turn_rate, 0), or on the x axis when the turn rate is zero. ``t`` is
     a float or an array of times (s); r_B has shape ``t.shape + (3,)``.
 
