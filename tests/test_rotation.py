@@ -230,3 +230,8 @@ def test_angular_velocity_of_three_rotations_is_reduced():
         ]
     )
     assert sp.expand(omega - expected) == sp.zeros(3, 1)
+
+
+def test_vee_atol_must_be_a_number_not_a_truth_value():
+    with pytest.raises(ValueError, match="vee: atol must be a non-negative finite number"):
+        vee(skew([1.0, 2.0, 3.0]), atol=True)

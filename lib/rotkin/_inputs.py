@@ -28,6 +28,7 @@ __all__ = [
     "symbolic_scalar",
     "symbolic_vector",
     "numeric_array",
+    "broadcast_batch",
 ]
 
 _BAD_SYMBOLIC = (sp.nan, sp.zoo, sp.oo, -sp.oo)

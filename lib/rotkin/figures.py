@@ -78,7 +78,11 @@ def draw_frame(
             f"{func}: R is not a rotation (|R^T R - I| reaches {gap:.3g}, "
             f"det R = {np.linalg.det(R):.6g})"
         )
-    if len(labels) != 3 or not all(isinstance(s, str) for s in labels):
+    if (
+        not isinstance(labels, (list, tuple))
+        or len(labels) != 3
+        or not all(isinstance(s, str) for s in labels)
+    ):
         raise ValueError(f"{func}: labels must be three strings; got {labels!r}")
     if len(colors) != 3:
         raise ValueError(f"{func}: colors must be three colours; got {colors!r}")

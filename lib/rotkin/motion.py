@@ -72,7 +72,7 @@ def cross(a, b):
     >>> cross([1, 0, 0], [0, 1, 0])
     array([0., 0., 1.])
     """
-    symbolic, (a, b) = _vectors("cross", a=a, b=b)
+    _, (a, b) = _vectors("cross", a=a, b=b)
     return _cross(a, b)
 
 

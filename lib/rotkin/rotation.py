@@ -72,7 +72,12 @@ def vee(W, *, atol=1e-9):
     [3]])
     """
     # checked first: a symbolic W of floats uses it too
-    if not isinstance(atol, (int, float)) or not np.isfinite(atol) or atol < 0:
+    if (
+        isinstance(atol, bool)
+        or not isinstance(atol, (int, float))
+        or not np.isfinite(atol)
+        or atol < 0
+    ):
         raise ValueError(f"vee: atol must be a non-negative finite number; got {atol!r}")
     if is_symbolic("vee", W=W):
         W = symbolic_matrix("vee", "W", W)
