@@ -7,13 +7,9 @@ from __future__ import annotations
 import re
 import subprocess
 
-import nbformat
-import pytest
-
 from notebook_tools import ROOT, notebook_paths
 
 NOTEBOOKS = notebook_paths()
-IDS = [str(p.relative_to(ROOT / "notebooks")) for p in NOTEBOOKS]
 
 FORBIDDEN_IN_OUTPUT = {
     "a memory address": re.compile(r"\b0x[0-9a-fA-F]{6,}\b"),
@@ -32,11 +28,6 @@ def output_text(output) -> str:
     parts = [output.get("text", "")]
     parts += [v for k, v in output.get("data", {}).items() if k.startswith("text/")]
     return "".join("".join(p) if isinstance(p, list) else str(p) for p in parts)
-
-
-@pytest.fixture(params=NOTEBOOKS, ids=IDS)
-def nb(request):
-    return nbformat.read(request.param, as_version=4)
 
 
 def test_there_are_notebooks():

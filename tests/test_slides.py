@@ -6,14 +6,6 @@ tested in a real browser in tests/test_browser.py.
 
 from __future__ import annotations
 
-import nbformat
-import pytest
-
-from notebook_tools import ROOT, notebook_paths
-
-NOTEBOOKS = notebook_paths()
-IDS = [str(p.relative_to(ROOT / "notebooks")) for p in NOTEBOOKS]
-
 #: what RISE understands; "-" (or no marker) continues the current slide
 SLIDE_TYPES = {"slide", "subslide", "fragment", "skip", "notes", "-"}
 
@@ -24,11 +16,6 @@ def slide_type(cell) -> str | None:
 
 def is_section(cell) -> bool:
     return cell.cell_type == "markdown" and cell.source.startswith("## ")
-
-
-@pytest.fixture(params=NOTEBOOKS, ids=IDS)
-def nb(request):
-    return nbformat.read(request.param, as_version=4)
 
 
 def test_title_cell_is_a_slide(nb):
