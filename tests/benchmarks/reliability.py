@@ -1,8 +1,9 @@
 """Reliability: the notebooks give the same bytes every time, nbval passes run after run,
 and the tests leave the checkout as they found it.
 
-    .venv/bin/python tests/benchmarks/reliability.py             # nbval 10 times in a row
-    .venv/bin/python tests/benchmarks/reliability.py --runs 3
+    .venv/bin/python tests/benchmarks/reliability.py             # all four parts below
+    .venv/bin/python tests/benchmarks/reliability.py --runs 3 --loaded-runs 5
+    .venv/bin/python tests/benchmarks/reliability.py --only-loaded   # the flake check alone
 
 1. Determinism: every notebook is executed twice from a copy in a temporary directory (as
    tests/regenerate_notebooks.py does it); the two results must be the same bytes, and equal
@@ -11,8 +12,12 @@ and the tests leave the checkout as they found it.
 3. Nothing lost: `git status --porcelain` before and after those runs and one full
    `pytest -m "not browser"` must be the same. In a checkout that others edit at the same
    time, a difference may be theirs: run this where nobody else is working.
+4. Under load (the flake check): the whole suite, browser test aside, --loaded-runs times
+   while a CPU-burning process per core runs beside it, as on a busy laptop or CI runner.
+   Each burner stops by itself after a bounded time and is also stopped by its process id
+   when the runs end. The target is 0 failures in 5 loaded runs.
 
-Exit status 0 when all three hold. Writes nothing that git tracks.
+Exit status 0 when all hold. Writes nothing that git tracks.
 """
 
 from __future__ import annotations
@@ -109,11 +114,44 @@ def stability(runs: int) -> bool:
     return passes == runs
 
 
+#: what each burner runs: a busy loop that ends by itself after its argument's seconds
+BURN = (
+    "import sys, time\n"
+    "end = time.monotonic() + float(sys.argv[1])\n"
+    "while time.monotonic() < end: pass"
+)
+
+
+def loaded(runs: int, max_seconds: float = 1800) -> bool:
+    """The suite (browser aside) ``runs`` times beside one CPU burner per core."""
+    print(f"\n## Under load: the suite {runs} times beside {os.cpu_count()} CPU burners\n")
+    burners = [
+        subprocess.Popen([sys.executable, "-c", BURN, str(max_seconds)])
+        for _ in range(os.cpu_count() or 1)
+    ]
+    failures = 0
+    try:
+        for run in range(1, runs + 1):
+            ok, seconds, last = pytest()
+            failures += not ok
+            print(f"- run {run}: {yes(ok, 'FAIL', 'pass')} in {seconds:.0f} s ({last})")
+    finally:
+        for burner in burners:  # stopped by id, whether or not its time has run out
+            burner.terminate()
+            burner.wait(timeout=10)
+    print(f"\n{failures} failures in {runs} loaded runs (target: 0).")
+    return failures == 0
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--runs", type=int, default=10, help="nbval runs in a row (default 10)")
+    parser.add_argument("--loaded-runs", type=int, default=5, help="suite runs under load")
+    parser.add_argument("--only-loaded", action="store_true", help="the flake check alone")
     args = parser.parse_args(argv)
     os.environ.update(KERNEL_ENV)
+    if args.only_loaded:
+        return 0 if loaded(args.loaded_runs) else 1
 
     before = git_state()
     deterministic = determinism()
@@ -128,8 +166,12 @@ def main(argv: list[str] | None = None) -> int:
     else:
         print("`git status --porcelain` CHANGED during the runs (the tests, or someone else):")
         print(first_difference(before, after, ("before", "after")))
-    print(f"\nDeterministic: {deterministic}. Stable: {stable}. Full pytest: {ok}. Clean: {clean}.")
-    return 0 if deterministic and stable and ok and clean else 1
+    unflaky = loaded(args.loaded_runs)
+    print(
+        f"\nDeterministic: {deterministic}. Stable: {stable}. Full pytest: {ok}. "
+        f"Clean: {clean}. No failure under load: {unflaky}."
+    )
+    return 0 if deterministic and stable and ok and clean and unflaky else 1
 
 
 if __name__ == "__main__":

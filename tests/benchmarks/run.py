@@ -225,23 +225,40 @@ def bench_notebooks(repeats: int, summary: list) -> str:
 # ------------------------------------------------------------------------------ pytest
 
 
-def bench_pytest(summary: list) -> None:
-    log('running pytest -m "not browser" ...')
+def timed_pytest(*args: str) -> tuple[float, str, bool]:
+    """Seconds, summary line and success of `pytest -m "not browser"` with ``args``."""
     start = time.perf_counter()
     result = subprocess.run(
-        [sys.executable, "-m", "pytest", "-q", "-m", "not browser"],
+        [sys.executable, "-m", "pytest", "-q", "-m", "not browser", *args],
         cwd=ROOT,
         capture_output=True,
         text=True,
     )
     elapsed = time.perf_counter() - start
     last = (result.stdout.strip().splitlines() or ["no output"])[-1].strip("= ")
+    return elapsed, last, result.returncode == 0
+
+
+def bench_pytest(summary: list) -> None:
+    """The suite as the README runs it (parallel, pytest-xdist) and serially (-n 0), side
+    by side: at most 45 s, and at most 0.6 of the serial time."""
+    log('running pytest -m "not browser" in parallel, then serially (-n 0) ...')
+    parallel, last, ok = timed_pytest()
+    serial, serial_last, serial_ok = timed_pytest("-n", "0")
     summary.append(
         [
-            '`pytest -m "not browser"`',
-            "< 75 s",
-            f"{elapsed:.1f} s ({last})",
-            met(elapsed < 75 and result.returncode == 0),
+            '`pytest -m "not browser"` (parallel, the default)',
+            "≤ 45 s",
+            f"{parallel:.1f} s ({last})",
+            met(parallel <= 45 and ok),
+        ]
+    )
+    summary.append(
+        [
+            "the same, against a serial run (`-n 0`)",
+            "≤ 0.6×",
+            f"{parallel / serial:.2f}× of {serial:.1f} s ({serial_last})",
+            met(parallel <= 0.6 * serial and serial_ok),
         ]
     )
 
