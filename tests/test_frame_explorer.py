@@ -286,7 +286,7 @@ def test_the_frame_explorer_in_japanese(japanese):
             "ê の仰角 (°)",
             "回転角 φ (°)",
         ]
-        assert made.frame.ax.get_title() == "ê と φ を変える: R(ê, φ)、φ =  60°"
+        assert made.frame.ax.get_title() == "ê と φ を変える：R(ê, φ)、φ =  60°"
         assert made.readout.value == (
             "ê = (0.333, 0.667, 0.667), φ = 60° &nbsp;→&nbsp; 回転させた i = (0.556, 0.688, -0.466)"
         )

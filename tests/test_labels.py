@@ -18,7 +18,7 @@ from rotkin import explorer, figures, labels, termcharts, topview
 TERMS_JA = [
     "原点の加速度\n$a_B$",
     "相対加速度\n$a_{rel}$",
-    "オイラーの加速度\n$\\alpha \\times r_{A/B}$",
+    "接線加速度\n$\\alpha \\times r_{A/B}$",
     "コリオリの加速度\n$2\\omega \\times v_{rel}$",
     "求心加速度\n$\\omega \\times (\\omega \\times r_{A/B})$",
     "和 $a$",
@@ -80,11 +80,9 @@ def test_term_charts_in_japanese(japanese, scene):
     assert ax_bars.get_ylabel() == "成分 (m/s²)"
     termcharts.TermMagnitudes(ax_sizes, scene)
     ticks = [t.get_text() for t in ax_sizes.get_yticklabels()]
-    assert ticks[2:4] == [  # beside the explorer's radar view, the long names on two lines
-        "オイラーの\n加速度\n$\\alpha \\times r_{A/B}$",
-        "コリオリの\n加速度\n$2\\omega \\times v_{rel}$",
-    ]
-    assert ticks[:2] + ticks[4:] == TERMS_JA[:2] + TERMS_JA[4:]
+    # beside the explorer's radar view, the longest name on two lines
+    assert ticks[3] == "コリオリの\n加速度\n$2\\omega \\times v_{rel}$"
+    assert ticks[:3] + ticks[4:] == TERMS_JA[:3] + TERMS_JA[4:]
     assert ax_sizes.get_xlabel() == "大きさ (m/s²)"
     every_glyph_drawn(fig)
 
@@ -110,8 +108,8 @@ def test_top_view_and_sketch_in_japanese(japanese, scene):
     ax_map, ax_sketch = fig.subplots(1, 2)
     view = topview.TopView(ax_map, scene, terms=True)
     assert [ax_map.get_xlabel(), ax_map.get_ylabel()] == [
-        "x (m): t = 0 での船の進行方向",
-        "y (m): 左舷方向",
+        "x (m)：t = 0 での船の進行方向",
+        "y (m)：左舷方向",
     ]
     assert legend_texts(ax_map) == [
         "船 B（印は t = 0 の位置）",
@@ -124,12 +122,12 @@ def test_top_view_and_sketch_in_japanese(japanese, scene):
     assert view.handles()[-1].get_label() == legend_texts(ax_map)[-1]
     topview.sketch_boat_axes(ax_sketch, r_AB=scene.r_AB)
     assert [t.get_text() for t in ax_sketch.texts if t.get_text()] == [
-        "x: 前方",
-        "y: 左舷方向（左）",
-        "z: 上（紙面の手前向き）",
-        "左へ旋回:\nω は +z 方向",
+        "x：前方",
+        "y：左舷方向（左）",
+        "z：上（紙面の手前向き）",
+        "左へ旋回：\nω は +z 方向",
         "旋回の中心（+y 方向）",
-        "レーダ: ヘリコプター\n（r_A/B の方向）",
+        "レーダ：ヘリコプター\n（r_A/B の方向）",
     ]
     every_glyph_drawn(fig)
     rotkin.use_language("en")
@@ -143,7 +141,7 @@ def test_the_explorer_in_japanese(japanese):
         ex = explorer.Explorer()
     try:
         assert [s.description for s in ex.sliders.values()] == [
-            "旋回率 ω (°/s)",
+            "船の角速度 ω (°/s)",
             "船の速さ v_B (m/s)",
             "レーダの v_rel の倍率",
             "時刻 t (s)",
@@ -151,7 +149,7 @@ def test_the_explorer_in_japanese(japanese):
         titles = [ax.get_title() for ax in ex.figure.axes]
         assert titles == ["地上から見た運動", "レーダから見た運動", "時刻 t での五つの項"]
         suptitle = ex.figure.get_suptitle()
-        assert suptitle.startswith("コリオリの加速度 $2\\omega \\times v_{rel}$（赤）")
+        assert suptitle.startswith("コリオリの加速度 $2\\omega \\times v_{rel}$ は")
         assert "（レーダが見る |a_rel| = 13.01 m/s²）" in ex.readout.value
         assert ex._repr_mimebundle_()["text/plain"].startswith("探索ツール：")
         # the Japanese tick labels stay clear of the radar's view beside them

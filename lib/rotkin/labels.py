@@ -8,8 +8,10 @@ figure is drawn, so a figure drawn after ``rotkin.use_language("ja")`` speaks Ja
 live together (not beside their code) so that a translator reads them in one place and the
 drawing modules stay under 600 lines.
 
-The Japanese follows the note's terms: 静止座標系, 回転させた座標軸, 相対加速度,
-オイラーの加速度 (the α × r term), コリオリの加速度, 求心加速度, 左舷, レーダ, 船.
+The Japanese follows the note's terms (静止座標系, 回転させた座標軸, 左舷, レーダ, 船) and, for
+the terms the note does not name, the textbook ones of ja/00's glossary: 相対加速度,
+接線加速度 (the α × r term, also called オイラーの加速度), コリオリの加速度, 求心加速度; 角速度
+for a rate of turn. A colon after Japanese text is the full-width ：.
 Keys are prefixed by what draws them (``frame.``, ``term.``, ``chart.``, ``sketch.``,
 ``topview.``, ``explorer.``), so they cannot collide with other modules' entries. The texts
 are :meth:`str.format` templates: a literal brace (mathtext's ``v_{rel}``) is written
@@ -68,17 +70,17 @@ register({
     "chart.component": {"en": "component (m/s²)", "ja": "成分 (m/s²)"},
     "chart.magnitude": {"en": "magnitude (m/s²)", "ja": "大きさ (m/s²)"},
     # the boat's sketch (rotkin.topview.sketch_boat_axes)
-    "sketch.x": {"en": "x: forward", "ja": "x: 前方"},
-    "sketch.y": {"en": "y: to port (left)", "ja": "y: 左舷方向（左）"},
-    "sketch.z": {"en": "z: up, out of the page", "ja": "z: 上（紙面の手前向き）"},
-    "sketch.turn": {"en": "turning left:\nω along +z", "ja": "左へ旋回:\nω は +z 方向"},
+    "sketch.x": {"en": "x: forward", "ja": "x：前方"},
+    "sketch.y": {"en": "y: to port (left)", "ja": "y：左舷方向（左）"},
+    "sketch.z": {"en": "z: up, out of the page", "ja": "z：上（紙面の手前向き）"},
+    "sketch.turn": {"en": "turning left:\nω along +z", "ja": "左へ旋回：\nω は +z 方向"},
     "sketch.centre": {"en": "centre of the turn (+y)", "ja": "旋回の中心（+y 方向）"},
     "sketch.radar": {"en": "radar: helicopter\n(direction of r_A/B)",
-                     "ja": "レーダ: ヘリコプター\n（r_A/B の方向）"},
+                     "ja": "レーダ：ヘリコプター\n（r_A/B の方向）"},
     # the boat's top view (rotkin.topview.TopView); {a} is "× 25 s²"
     "topview.x": {"en": "x (m): the boat's heading at t = 0",
-                  "ja": "x (m): t = 0 での船の進行方向"},
-    "topview.y": {"en": "y (m): to port", "ja": "y (m): 左舷方向"},
+                  "ja": "x (m)：t = 0 での船の進行方向"},
+    "topview.y": {"en": "y (m): to port", "ja": "y (m)：左舷方向"},
     "topview.boat": {"en": "boat B (marker: t = 0)", "ja": "船 B（印は t = 0 の位置）"},
     "topview.helicopter": {"en": "helicopter A (t = 0)", "ja": "ヘリコプター A（t = 0）"},
     "topview.circle": {"en": "turning circle", "ja": "旋回円"},
@@ -88,7 +90,7 @@ register({
     "topview.terms": {"en": "helicopter's 5 terms tip to tail {a},\ndashed: their sum $a$",
                       "ja": "ヘリコプターの五つの項（順につなぐ）{a}、\n破線：その和 $a$"},
     # the boat explorer (rotkin.explorer.Explorer): sliders, titles, read-out, still text
-    "explorer.turn_rate_deg": {"en": "turn rate ω (°/s)", "ja": "旋回率 ω (°/s)"},
+    "explorer.turn_rate_deg": {"en": "turn rate ω (°/s)", "ja": "船の角速度 ω (°/s)"},
     "explorer.speed": {"en": "boat speed v_B (m/s)", "ja": "船の速さ v_B (m/s)"},
     "explorer.v_rel_scale": {"en": "v_rel × (radar's)", "ja": "レーダの v_rel の倍率"},
     "explorer.time": {"en": "time t (s)", "ja": "時刻 t (s)"},
@@ -96,9 +98,9 @@ register({
     "explorer.radar": {"en": "what the radar sees", "ja": "レーダから見た運動"},
     "explorer.terms": {"en": "the five terms at t", "ja": "時刻 t での五つの項"},
     "explorer.title": {
-        "en": r"Watch the Coriolis term $2\omega \times v_{{rel}}$ (red) grow with $v_{{rel}}$"
+        "en": r"Watch the Coriolis term $2\omega \times v_{{rel}}$ grow with $v_{{rel}}$"
               r" and with $\omega$",
-        "ja": r"コリオリの加速度 $2\omega \times v_{{rel}}$（赤）は $v_{{rel}}$ にも"
+        "ja": r"コリオリの加速度 $2\omega \times v_{{rel}}$ は $v_{{rel}}$ にも"
               r" $\omega$ にも比例して大きくなる"},
     "explorer.readout": {
         "en": "ω = {omega:.1f} °/s, v_B = {v_B:.1f} m/s, t = {t:.1f} s: |v_rel| = {v_rel:.1f} m/s"
@@ -113,7 +115,7 @@ register({
               " turn rate ω, the boat speed v_B, a factor on the radar's v_rel and the time t"
               " (run the cell in JupyterLab to move them)",
         "ja": "探索ツール：地上から見た船とヘリコプター、レーダから見たヘリコプターを並べ、"
-              "加速度の五つの項の大きさを示す。スライダで旋回率 ω、船の速さ v_B、"
+              "加速度の五つの項の大きさを示す。スライダで船の角速度 ω、船の速さ v_B、"
               "レーダの相対速度 v_rel に掛ける倍率、時刻 t を変えられる"
               "（JupyterLab でセルを実行すると動かせる）。"},
 })
@@ -125,7 +127,7 @@ _TERM_TEXTS = {
     "origin": {"en": r"$a_B$", "ja": "原点の加速度\n" r"$a_B$"},
     "relative": {"en": r"$a_{{rel}}$", "ja": "相対加速度\n" r"$a_{{rel}}$"},
     "euler": {"en": r"$\alpha \times r_{{A/B}}$",
-              "ja": "オイラーの加速度\n" r"$\alpha \times r_{{A/B}}$"},
+              "ja": "接線加速度\n" r"$\alpha \times r_{{A/B}}$"},
     "coriolis": {"en": r"$2\omega \times v_{{rel}}$",
                  "ja": "コリオリの加速度\n" r"$2\omega \times v_{{rel}}$"},
     "centripetal": {"en": r"$\omega \times (\omega \times r_{{A/B}})$",
@@ -135,8 +137,8 @@ _TERM_TEXTS = {
 # fmt: on
 register({f"term.{name}": texts for name, texts in _TERM_TEXTS.items()})
 # The magnitude chart's tick labels sit in a narrow gap beside the explorer's radar view:
-# there the two longest Japanese names break after their "の" (オイラーの / 加速度).
-_LONG = ("euler", "coriolis")
+# there the longest Japanese name breaks after its "の" (コリオリの / 加速度).
+_LONG = ("coriolis",)
 register(
     {
         f"tick.{name}": {**texts, "ja": texts["ja"].replace("の", "の\n", 1)}
@@ -150,5 +152,5 @@ register(
 #: language in use when read; in Japanese with their names on a line above (相対加速度 ...)
 TERM_LABELS = CatalogLabels({name: f"term.{name}" for name in _TERM_TEXTS})
 
-#: the same for the magnitude chart's ticks (the two longest Japanese names on two lines)
+#: the same for the magnitude chart's ticks (the longest Japanese name on two lines)
 TICK_LABELS = CatalogLabels({name: f"tick.{name}" for name in _TERM_TEXTS})

@@ -29,7 +29,7 @@ register({
     "frame_explorer.elevation_deg": {"en": "ê: elevation (°)", "ja": "ê の仰角 (°)"},
     "frame_explorer.phi_deg": {"en": "angle φ (°)", "ja": "回転角 φ (°)"},
     "frame_explorer.title": {"en": "Turn ê and φ: R(ê, φ), φ = {{phi_deg:3.0f}}°",
-                             "ja": "ê と φ を変える: R(ê, φ)、φ = {{phi_deg:3.0f}}°"},
+                             "ja": "ê と φ を変える：R(ê, φ)、φ = {{phi_deg:3.0f}}°"},
     "frame_explorer.readout": {
         "en": "ê = ({e[0]:.3f}, {e[1]:.3f}, {e[2]:.3f}), φ = {phi_deg:.0f}° &nbsp;→&nbsp; "
               "turned i = ({i[0]:.3f}, {i[1]:.3f}, {i[2]:.3f})",
