@@ -7,7 +7,7 @@ legends and labels are Japanese. Keys start with ``spin.``. The texts are
 :meth:`str.format` templates: mathtext's braces are written doubled.
 
 The Japanese follows notebook 03's prose: 静止座標系, 回転座標, ロータ (the body on the
-shaft; not 車輪), プロペラシャフト, 回転ベクトル.
+shaft: a propeller is no wheel), プロペラシャフト, 回転ベクトル.
 """
 
 from __future__ import annotations
