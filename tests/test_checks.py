@@ -10,7 +10,8 @@ tests/test_checks_notebooks.py the two notebooks.
 from __future__ import annotations
 
 import math
-from decimal import Decimal
+import re
+from decimal import ROUND_DOWN, ROUND_HALF_EVEN, ROUND_HALF_UP, Decimal
 from fractions import Fraction
 
 import mpmath
@@ -194,6 +195,9 @@ def test_every_exercise_has_its_right_answers_here():
 
 
 # ----------------------------------------------------------------------------- rounding
+# The rule: each component on its own typed figures k >= 3, correct when it is the answer
+# rounded to k figures or cut off to k figures (worked out here with Decimal, not with the
+# package's code); a tiny component at the largest one's place.
 
 NUMERIC = {n: forms[next(iter(forms))] for n, forms in RIGHT.items() if n not in (2, 3, 9, 16)}
 
@@ -206,12 +210,92 @@ def rounded(value, figures):
     return np.round(value, decimals).tolist()
 
 
-@pytest.mark.parametrize("figures", [3, 4, 6])
+def to_figures(x, figures, how=ROUND_HALF_UP):
+    """``x`` rounded (or cut off: ROUND_DOWN) to ``figures`` significant figures, as the
+    Decimal a student would type; 0 stays 0."""
+    x = Decimal(repr(float(x)))
+    if x == 0:
+        return x
+    return x.quantize(Decimal(1).scaleb(x.adjusted() - figures + 1), rounding=how)
+
+
+def tiny(values):
+    """Which components are tiny: below 1e-3 of the largest (judged at its place)."""
+    values = np.abs(np.asarray(values, dtype=float).ravel())
+    return values < 1e-3 * values.max()
+
+
+def each_component(value, figures, how=ROUND_HALF_UP):
+    """Each component of ``value`` to its own number of figures (``figures[i]``), as floats,
+    in the answer's shape; tiny components to 0."""
+    value = np.asarray(value, dtype=float)
+    flat = [
+        0.0 if small else float(to_figures(x, k, how))
+        for x, k, small in zip(value.ravel(), figures, tiny(value), strict=True)
+    ]
+    return np.array(flat).reshape(value.shape).tolist()
+
+
+MIXES = [(3, 4, 5), (5, 3, 4), (4, 5, 3)]
+
+
+@pytest.mark.parametrize("how", [ROUND_HALF_UP, ROUND_DOWN], ids=["rounded", "cut off"])
+@pytest.mark.parametrize("mix", MIXES, ids=["345", "534", "453"])
 @pytest.mark.parametrize("number", list(NUMERIC))
-def test_an_answer_rounded_to_3_figures_or_more_is_correct(number, figures):
-    answer = rounded(NUMERIC[number], figures)
+def test_each_component_rounded_or_cut_off_to_its_own_figures_is_correct(number, mix, how):
+    value = NUMERIC[number]
+    size = np.asarray(value, dtype=float).size
+    answer = each_component(value, [mix[i % 3] for i in range(size)], how)
     result = checks.check(number, answer)
-    assert result.status == "correct", result.message
+    assert result.status == "correct" and result.hint_name is None, (answer, result.message)
+
+
+@pytest.mark.parametrize("figures", [3, 4, 5])
+@pytest.mark.parametrize("number", list(NUMERIC))
+def test_the_right_answer_to_3_figures_or_more_never_gets_a_named_mistakes_hint(number, figures):
+    value = NUMERIC[number]
+    size = np.asarray(value, dtype=float).size
+    for how in (ROUND_HALF_UP, ROUND_DOWN):
+        result = checks.check(number, each_component(value, [figures] * size, how))
+        assert result.correct and result.hint_name is None, result.message
+
+
+def one_unit_off(x, figures):
+    """``x`` to ``figures`` figures moved by one unit of its last figure, to a value that is
+    neither its rounding nor its cut-off."""
+    up, down = to_figures(x, figures), to_figures(x, figures, ROUND_DOWN)
+    unit = Decimal(1).scaleb(up.adjusted() - figures + 1)
+    moved = up + unit if up == down else up - 2 * unit if up - unit == down else up - unit
+    assert moved not in (up, down, to_figures(x, figures, ROUND_HALF_EVEN))
+    return float(moved)
+
+
+OFF_BY_ONE = [
+    (n, i, figures)
+    for n in NUMERIC
+    for i in np.flatnonzero(~tiny(NUMERIC[n]))
+    for figures in (3, 4)
+    # the right answer's exact components (an int 3, a 1 of a rotation matrix) are not typed
+    if np.asarray(NUMERIC[n], dtype=float).ravel()[i]
+    != float(to_figures(np.asarray(NUMERIC[n], dtype=float).ravel()[i], 2))
+]
+
+
+@pytest.mark.parametrize(
+    "number, index, figures", OFF_BY_ONE, ids=[f"ex{n}-{i}-{f}" for n, i, f in OFF_BY_ONE]
+)
+def test_a_component_one_unit_off_in_its_last_figure_is_not_yet_right(number, index, figures):
+    value = np.asarray(NUMERIC[number], dtype=float)
+    answer = np.array(each_component(value, [figures] * value.size)).ravel()
+    answer[index] = one_unit_off(value.ravel()[index], figures)
+    result = checks.check(number, answer.reshape(value.shape).tolist())
+    assert result.status == "incorrect", result.message
+    if result.hint_name == "solar_day":  # 0.27 % off: one unit of the 3rd figure, or less
+        assert number in (8, 12) and figures == 3
+        return
+    assert result.hint_name == "rounded", result.message  # close: a few units off
+    if value.ndim == 1:  # the one component that misses is named
+        assert f"the {'xyz'[index]} component is a few units off" in result.message
 
 
 def test_the_verdict_says_how_many_figures_agree():
@@ -219,7 +303,7 @@ def test_the_verdict_says_how_many_figures_agree():
     assert "to the 6 figures you gave" in checks.exercise_12(0.0179804).message
     assert "to the 3 figures you gave" in checks.exercise_4(Decimal("0.0162")).message
     assert "relative tolerance of 1e-06" in checks.exercise_12(d_12).message  # computed
-    assert "to the 6 figures you gave" in checks.exercise_7([-0.98696, 1.63296, 0]).message
+    assert "to the 5 to 6 figures you gave" in checks.exercise_7([-0.98696, 1.63296, 0]).message
     assert "to the 5 figures you gave" in checks.exercise_4(0.016206).message
     # a computed matrix whose large entries happen to be 1.0 is still computed, not "1 figure"
     turned = rotation_matrix([1, 0, 0], math.pi / 2) @ rotation_matrix([0, 0, 1], math.pi / 2)
@@ -260,13 +344,13 @@ def test_a_short_answer_that_does_not_agree_is_not_called_close(answer):
 
 @pytest.mark.parametrize("number", list(NUMERIC))
 def test_a_short_answer_is_close_only_if_it_agrees_to_its_figures(number):
-    expected = NUMERIC[number]
-    for figures in (1, 2):  # the right answer rounded short: right (if exact) or "too few"
-        result = checks.check(number, rounded(expected, figures))
+    expected = np.asarray(NUMERIC[number], dtype=float)
+    for figures in (1, 2):  # each component rounded short: right (if exact) or "too few"
+        result = checks.check(number, each_component(expected, [figures] * expected.size))
         assert result.correct or (
             result.hint_name == "rounded" and "at least 3 significant figures" in result.message
         ), result.message
-    far = checks.check(number, rounded(np.asarray(expected, dtype=float) * 3, 1))
+    far = checks.check(number, each_component(expected * 3, [1] * expected.size))
     assert far.status == "incorrect" and far.hint_name != "rounded", far.message
     assert "close" not in far.message
 
@@ -326,16 +410,16 @@ def test_a_vector_whose_components_lost_their_zeros_is_correct():
     assert judge(ex, np.array([1.5, -0.2, 3.0])).correct
     mistake = judge(ex, [-1.5, 0.2, -3.0])
     assert mistake.hint_name == "sign" and "compared to 3 figures" in mistake.message
-    # four figures kept by the zeros: [1.500, -0.2000, 3.000]
+    # four figures kept by the zeros, [1.500, -0.2000, 3.000], are also three: [1.50, ...]
     four = lossy([1.50021, -0.200004, 3.00041])
-    assert judge(four, [1.5, -0.2, 3.0]).message == "Exercise 99: correct ✓, to 4 figures."
+    assert judge(four, [1.5, -0.2, 3.0]).message == "Exercise 99: correct ✓, to 3 figures."
     # 1.6 is not 1.50002 rounded (nor cut off): not "close", just not yet right
     result = judge(ex, [1.6, -0.2, 3.0])
     assert result.hint_name is None and "close" not in result.message
-    assert "The y and z components already agree." in result.message
+    assert "the x component does not yet." in result.message
     # a real 2-figure rounding (no zero lost): the rounded hint
     result = judge(lossy([1.5402, -0.2049, 3.0061]), [1.5, -0.2, 3.0])
-    assert result.hint_name == "rounded" and "only 2 figures" in result.message
+    assert result.hint_name == "rounded" and "only 1 figure:" in result.message
     assert judge(ex, [1.545, -0.206, 3.09]).status == "incorrect"  # 3 % off
 
 
@@ -355,7 +439,8 @@ def test_a_close_answer_is_told_how_closely_it_agrees(answer, parts):
 
 def test_a_close_typed_answer_is_told_it_misses_its_own_figures():
     result = checks.exercise_12(0.01796)  # 4 figures, 2 units off
-    assert result.hint_name == "rounded" and "not to the 4 figures you gave" in result.message
+    assert result.hint_name == "rounded", result.message
+    assert "rounded or cut off to the figures you gave (4 figures)" in result.message
 
 
 @each_mistake(MISTAKES)
@@ -385,31 +470,42 @@ def test_a_mistake_is_still_recognised_when_rounded_to_4_figures(number, answer,
     assert result.hint_name == hint_name, result.message
 
 
-def test_the_nearest_target_wins():
-    """An answer nearer a mistake than the right answer is that mistake: here typed to 3
-    figures, within 1 % of both, a little nearer the one without α × ρ."""
+def test_of_the_mistakes_an_answer_matches_the_nearest_wins():
+    """[2.00, 1.00, 1.00] is both mistakes rounded to 3 figures; the nearer is named."""
+    ex = lossy([1, 2, 3], [("far", [2.0046, 1, 1]), ("near", [2.0004, 1, 1])])
+    assert judge(ex, [2.0, 1.0, 1.0]).hint_name == "near"
+    # typed between the right answer and a mistake, matching neither: no mistake named
     slip = tip(omega_5, [0, 0, 0])
     between = [round(0.45 * a + 0.55 * m, 2) for a, m in zip(a_13, slip, strict=True)]
-    assert checks.exercise_13(between).hint_name == "chained_alpha"
+    assert checks.exercise_13(between).hint_name in (None, "rounded")
 
 
 @pytest.mark.parametrize("label", list(VANISH_16))
 @pytest.mark.parametrize("term", rotkin.TERM_NAMES)
-def test_each_wrong_choice_of_exercise_16_gets_its_own_hint(label, term):
+def test_each_wrong_choice_of_exercise_16_gets_a_hint_that_gives_nothing_away(label, term):
     answer = {k: set(v) for k, v in VANISH_16.items()}
     answer[label] ^= {term}
     result = checks.exercise_16(answer)
-    assert result.status == "incorrect" and result.hint_name == f"{label}:{term}", result.message
-    assert f"In ({label})" in result.message and "4 of the 5 situations right" in result.message
-    verb = "does not vanish" if term not in VANISH_16[label] else "vanishes"
-    assert verb in result.message and "Revisit notebooks 04-05." in result.message
+    assert result.status == "incorrect", result.message
+    assert "4 of the 5 situations right" in result.message
+    assert "Revisit notebooks 04-05." in result.message
+    hint = result.message.split("Hint: ")[1]
+    assert f"In ({label})" in hint and not re.search(r"\((?!%s\))[a-e]\)" % label, hint)
+    if term in VANISH_16[label]:  # a missing term that vanishes: never named
+        assert result.hint_name == f"{label}:missing", result.message
+        assert checks.concepts.TERM_TEXT[term] not in hint, hint
+    else:  # a term listed as vanishing that does not: named, with why
+        assert result.hint_name == f"{label}:{term}", result.message
+        assert "does not vanish" in hint
 
 
-def test_several_wrong_choices_are_each_named():
-    answer = [[], [], [], [], []]
-    result = checks.exercise_16(answer)
-    assert result.hint_name == "choices" and "0 of the 5 situations right" in result.message
-    assert result.message.count("vanishes:") == sum(map(len, VANISH_16.values()))
+def test_an_empty_answer_to_exercise_16_is_not_told_the_key():
+    result = checks.exercise_16([[], [], [], [], []])
+    assert result.hint_name == "a:missing", result.message
+    assert "none of the 5 situations right yet" in result.message
+    hint = result.message.split("Hint: ")[1]
+    assert "(b)" not in hint and "vanishes:" not in hint
+    assert not any(text in hint for text in checks.concepts.TERM_TEXT.values()), hint
 
 
 def test_every_mistake_the_package_knows_is_exercised_here():
@@ -446,7 +542,7 @@ def test_an_unknown_wrong_answer_gets_the_general_hint_and_what_already_agrees()
     assert result.status == "incorrect" and result.hint_name is None
     assert "notebook 04" in result.message and "z component already agrees" in result.message
     result = checks.exercise_9([ax_9, 3 * Om * rho * th1 * cos, az_9])
-    assert result.hint_name is None and "x and z components already agree" in result.message
+    assert result.hint_name is None and "the y component does not yet" in result.message
     assert "None of the columns" in checks.exercise_1(np.eye(3) * 2).message
 
 

@@ -20,6 +20,10 @@ entries(
             "en": "In ({label}), {term} {verb}: {why}.",
             "ja": "({label}) では {term} は {verb}。{why}。",
         },
+        "ex16 missing": {
+            "en": "In ({label}), your list misses a term that vanishes; {generic}",
+            "ja": "({label}) では、0 になる項がリストに足りない。{generic}",
+        },
         "ex16 vanishes": {"en": "vanishes", "ja": "0 になる"},
         "ex16 stays": {"en": "does not vanish", "ja": "0 にならない"},
         "ex16 generic": {

@@ -19,6 +19,7 @@ import functools
 import math
 import numbers
 import random
+from decimal import ROUND_DOWN, ROUND_HALF_EVEN, ROUND_HALF_UP, Decimal, localcontext
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
@@ -32,15 +33,14 @@ from ..exact import reduce_trig
 from ..text import language
 from . import reading
 from .messages import say, wrap
-from .reading import Malformed, canonical_symbol
+from .reading import Malformed, canonical_symbol, figures_of
 
 #: relative tolerance for an answer computed to full precision (of the expected answer's size)
 RTOL = 1e-6
 #: an answer typed to fewer significant figures than this is never called correct
 MIN_FIGURES = 3
-#: within this (then ROUGH_RTOL) of the expected answer, but not to its own precision: the
-#: "rounded" hint, which says how closely it agrees ("1 part in 10^k")
-ROUNDED_RTOL = 1e-3
+#: a computed answer within this of the expected one (component by component), but not to
+#: RTOL: the "rounded" hint, which says how closely it agrees ("1 part in 10^k")
 ROUGH_RTOL = 1e-2
 #: the random rational points at which expressions are compared, when expanding is not enough
 SEED = 20060318
@@ -253,157 +253,231 @@ def _generic(ex: Exercise, compare: str, extra: str = "") -> CheckResult:
 
 
 # ----------------------------------------------------------------------------- numbers
+# The rule: a component typed with k >= 3 significant figures agrees when it is the answer's
+# component rounded to k figures or cut off to k figures (a float keeps no trailing zero,
+# so 0.018 is also 0.0180: any k at least its own figures will do). A component whose answer
+# is tiny (below TINY of the largest) agrees within the absolute place of the answer's
+# largest component; a computed one (FULL_PRECISION figures) within RTOL of the vector's
+# size; an int, a Fraction or a Rational is an exact value, which agrees when it is the
+# answer or its rounding (or cut-off) at some k >= 3.
+
+#: a component below this fraction of the vector's largest is judged at the place of the
+#: largest component's last figure
+TINY = 1e-3
+#: "close": each component within this many units of its last typed figure
+FEW_UNITS = 3
+#: the answer is rounded for comparison from this many figures (its float noise removed)
+CLEAN_FIGURES = 14
+_MODES = (ROUND_HALF_UP, ROUND_HALF_EVEN, ROUND_DOWN)  # rounded (either way), or cut off
 
 
-def _unit(values: np.ndarray, figures: int | None) -> float:
-    """One unit of the last figure typed on the largest component (0 for full precision)."""
-    if figures is None:
+@dataclass(frozen=True)
+class _Match:
+    """How one component agrees with a target's: "exact", "computed" (within RTOL), "tiny"
+    (within the largest's place) or "figures" (its rounding or cut-off to ``figures``)."""
+
+    how: str
+    figures: int = 0
+
+
+def _clean(t: float) -> Decimal:
+    """The target component as a decimal of CLEAN_FIGURES figures (no float noise: the cut-off
+    of 0.1 computed as 0.09999999999999999 is 0.100, not 0.0999)."""
+    with localcontext() as context:
+        context.prec = CLEAN_FIGURES
+        return +Decimal(t)
+
+
+def _to_figures(t: Decimal, figures: int, mode: str) -> Decimal:
+    """``t`` rounded (or cut off, ROUND_DOWN) to ``figures`` significant figures.
+
+    >>> [str(_to_figures(Decimal("0.0179804"), 3, m)) for m in _MODES]
+    ['0.0180', '0.0180', '0.0179']
+    """
+    return t.quantize(Decimal(1).scaleb(t.adjusted() - figures + 1), rounding=mode)
+
+
+def _unit(typed: Decimal, figures: int) -> float:
+    """One unit of the last of ``figures`` significant figures of ``typed``."""
+    return 10.0 ** (typed.adjusted() - figures + 1)
+
+
+def _component(a: float, typed, t: float, least: int, place: float, tol: float, tmax: float):
+    """How the component ``a`` (typed as the decimal ``typed``, ``None`` if computed) agrees
+    with the target's ``t``, to ``least`` figures at least; ``None`` if it does not.
+
+    >>> _component(0.0179, Decimal("0.0179"), 0.0179804, 3, 0.0, 0.0, 0.0179804).figures
+    3
+    >>> _component(0.0163, Decimal("0.0163"), 0.0162057, 3, 0.0, 0.0, 0.0162057) is None
+    True
+    """
+    if typed is None:  # computed to full precision
+        return _Match("computed") if abs(a - t) <= tol else None
+    if t == 0 or abs(t) < TINY * tmax:  # judged at the place of the largest component
+        gap = abs(a - t)
+        cut_off = gap < place and abs(a) <= abs(t) and a * t >= 0
+        return _Match("tiny") if gap <= 0.5 * place or cut_off or gap <= tol else None
+    if abs(a - t) <= 1e-12 * abs(t):
+        return _Match("exact")
+    own = figures_of(typed)
+    if not own:
+        return None  # a zero, for a component that is not
+    target = _clean(t)
+    for figures in range(max(least, own), CLEAN_FIGURES + 1):
+        if any(typed == _to_figures(target, figures, mode) for mode in _MODES):
+            return _Match("figures", figures)
+    if own >= CLEAN_FIGURES - 1 and abs(a - t) <= _unit(typed, own):
+        return _Match("figures", own)  # as fine as the float noise itself
+    return None
+
+
+def _components(answer: reading.Numbers) -> list[tuple[float, Any]]:
+    return list(zip(answer.values.ravel().tolist(), answer.typed.ravel(), strict=True))
+
+
+def _place(comps, tol: float) -> float:
+    """One unit of the last figure of the answer's largest component (at least the
+    MIN_FIGURES-th), where a tiny component is judged; ``tol`` if it was computed."""
+    a, typed = max(comps, key=lambda c: abs(c[0]))
+    if typed is None:
+        return tol
+    if a == 0:
         return 0.0
-    largest = float(np.max(np.abs(values)))
-    if largest == 0:
-        return 0.0
-    return 10.0 ** (math.floor(math.log10(largest)) - figures + 1)
+    return _unit(typed, max(figures_of(typed), MIN_FIGURES))
+
+
+def _agree(comps, target, least: int, size: float) -> list:
+    """Component by component, how the answer agrees with ``target`` (a :class:`_Match`, or
+    ``None`` where it does not), to ``least`` significant figures at least."""
+    target = np.asarray(target, dtype=float).ravel()
+    tmax = float(np.max(np.abs(target)))
+    tol = RTOL * (float(np.linalg.norm(target)) or size)
+    place = _place(comps, tol)
+    return [
+        _component(a, typed, t, least, place, tol, tmax)
+        for (a, typed), t in zip(comps, target.tolist(), strict=True)
+    ]
 
 
 def _judge_numeric(ex: Exercise, answer: reading.Numbers) -> CheckResult:
-    a, figures = answer.values, answer.figures
+    comps = _components(answer)
     expected = np.asarray(ex.expected, dtype=float)
-    scale = float(np.linalg.norm(expected))
-    targets: list[Target | None] = [None, *ex.mistakes]
-    values = [expected, *(m.value for m in ex.mistakes)]
-    restored = None
-    if figures is not None and figures < MIN_FIGURES:
-        # 0.0180 typed is the float 0.018: the zeros Python dropped are not the student's
-        restored = _restored_figures(a, values, scale)
-        figures = restored or figures
-    few = figures is not None and figures < MIN_FIGURES
-    # within one unit of the last figure typed (rounded or cut off). With too few figures a
-    # unit is coarse (np.eye(3) is within 1 of any rotation matrix), so such an answer agrees
-    # only if each component is the target's own rounding or cut-off to that place.
-    # The slack: a float typed as 0.1 is 0.1000000000000000055.
-    unit = _unit(a, figures) * (1 + 1e-9)
-    tolerance = max(unit, RTOL * scale)
-
-    def agrees(target) -> bool:
-        target = np.asarray(target, dtype=float)
-        difference = a - target
-        if np.linalg.norm(difference) <= RTOL * scale:
-            return True
-        if few:
-            return _to_its_figures(a, target, unit)
-        return float(np.max(np.abs(difference), initial=0.0)) <= unit
-
-    close = [(np.linalg.norm(a - v), i) for i, v in enumerate(values) if agrees(v)]
-    if few and close and close[0][1] == 0:
-        # too few figures to tell it from a mistake near the answer: ask for more figures
-        close = close[:1]
-    if close:
-        _, nearest = min(close)
-        if nearest:
-            return _incorrect(ex, _compare(figures, restored), targets[nearest])
-        exact = np.linalg.norm(a - expected) <= RTOL * scale
-        if exact and (figures is None or figures < MIN_FIGURES):
-            figures = None  # right to full precision (0.5 typed for 0.5), however short
-        elif figures is not None and figures < MIN_FIGURES:
-            return _incorrect(ex, _compare(figures), _too_few(figures))
-        return CheckResult(
-            ex.number, "correct", _correct_numeric(ex.number, a, expected, figures, restored)
-        )
-    # "close" is for an answer that agrees to the figures it has: one with too few that
-    # does not agree so is simply not yet right
-    for rtol in () if few else (ROUNDED_RTOL, ROUGH_RTOL):
-        # relative to each target's own size (a mistake in the units can be 1000 times
-        # smaller than the answer); the nearest wins
-        gaps = [_relative_gap(a, v, scale) for v in values]
-        best = int(np.argmin(gaps))
-        if gaps[best] <= rtol:
-            mistake = targets[best] or _rounded(gaps[best], figures)
-            return _incorrect(ex, _compare(figures), mistake)
-    # with too few figures, a component agrees if it is the expected one rounded so
-    parts = _agreeing_parts(ex, a, 0.5 * unit if few else tolerance)
-    return _generic(ex, _compare(figures), parts)
+    size = float(np.linalg.norm(expected))
+    right = _agree(comps, expected, MIN_FIGURES, size)
+    if all(right):
+        return CheckResult(ex.number, "correct", _correct_numeric(ex.number, comps, right))
+    own = _agree(comps, expected, 1, size)  # at the figures typed, however few
+    if all(own):  # right to the figures it has, but some have fewer than MIN_FIGURES
+        short = [_own_figures(c) for c, m in zip(comps, right, strict=True) if m is None]
+        return _incorrect(ex, _compare(comps, own), _too_few(min(short)))
+    # the right answer at the student's figures has won; now a named mistake, matched by
+    # the same rule at the figures typed (the nearest of those that match)
+    matched = []
+    for mistake in ex.mistakes:
+        agreement = _agree(comps, mistake.value, MIN_FIGURES, size)
+        if not all(agreement):  # 0.018 is -0.0180 with its zero lost, or -0.018 itself
+            agreement = _agree(comps, mistake.value, 1, size)
+        if all(agreement):
+            gap = float(np.linalg.norm(answer.values - np.asarray(mistake.value, dtype=float)))
+            matched.append((gap, len(matched), mistake, agreement))
+    if matched:
+        _, _, mistake, agreement = min(matched, key=lambda m: m[:2])
+        return _incorrect(ex, _compare(comps, agreement), mistake)
+    close = _close(comps, expected, own)
+    if close is not None:
+        return _incorrect(ex, _compare(comps, own), _rounded(ex, comps, own, close))
+    return _generic(ex, _compare(comps, own), _agreeing_parts(ex, [m is not None for m in right]))
 
 
-def _to_its_figures(a: np.ndarray, target: np.ndarray, unit: float) -> bool:
-    """Whether each component of ``a`` is ``target``'s rounded or cut off at the place of
-    ``unit`` (one unit of the answer's last figure, slack included).
-
-    >>> _to_its_figures(np.array([0.02]), np.array([0.0179804]), 0.01)
-    True
-    >>> _to_its_figures(np.array([0.01]), np.array([0.0179804]), 0.01)  # cut off
-    True
-    >>> _to_its_figures(np.array([0.03]), np.array([0.0179804]), 0.01)  # neither
-    False
-    >>> _to_its_figures(np.array([1.0, 0.0]), np.array([0.0, 1.0]), 1.0)  # 1 off each
-    False
-    """
-    difference = np.abs(a - target)
-    rounded = difference <= 0.5 * unit
-    cut_off = (difference < unit) & (np.abs(a) <= np.abs(target)) & (a * target >= 0)
-    return bool(np.all(rounded | cut_off))
+def _own_figures(comp) -> int:
+    return figures_of(comp[1]) or 0
 
 
-def _restored_figures(a: np.ndarray, values, scale: float) -> int | None:
-    """The figures of an answer typed as a target correctly rounded to ``MIN_FIGURES`` or
-    more whose trailing zeros the float lost (0.0180 is 0.018; [1.50, 3.00] is [1.5, 3.0]):
-    as many figures as that rounding has, for the nearest such target; ``None`` if there is
-    none, or if the answer agrees with a target to ``RTOL`` (nothing was lost then).
-
-    The rounding is counted on the target's largest component, so 10.0 typed for 9.996 is
-    9.996 rounded to 3 figures.
-
-    >>> _restored_figures(np.array(0.018), [np.array(0.0179804)], 0.0179804)
-    3
-    >>> _restored_figures(np.array(0.017), [np.array(0.0179804)], 0.0179804) is None
-    True
-    """
-    found = []
-    for value in values:
-        value = np.asarray(value, dtype=float)
-        gap = float(np.max(np.abs(a - value), initial=0.0))
-        if np.linalg.norm(a - value) <= RTOL * scale:
-            return None
-        figures = MIN_FIGURES
-        while gap <= 0.5 * _unit(value, figures) * (1 + 1e-9):
-            figures += 1
-        if figures > MIN_FIGURES:
-            found.append((float(np.linalg.norm(a - value)), figures - 1))
-    return min(found)[1] if found else None
+def _summary(figures: list[int]) -> str:
+    """ "3 figures", "1 figure", "3 to 5 figures" (in the catalog's words)."""
+    lo, hi = min(figures), max(figures)
+    if lo == hi:
+        return say("figure" if lo == 1 else "figures", n=lo)
+    return say("figures range", lo=lo, hi=hi)
 
 
-def _compare(figures: int | None, restored: int | None = None) -> str:
-    if figures is None:
+def _compare(comps, agreement) -> str:
+    """How the answer was compared, for a "not yet" verdict: to the figures typed on the
+    components that do not simply equal the target (an exact 0 or -3 says nothing), or to
+    RTOL if they were computed."""
+    figures = [
+        _own_figures(c)
+        for c, m in zip(comps, agreement, strict=True)
+        if c[1] is not None and _own_figures(c) and (m is None or m.how == "figures")
+    ]
+    if not figures:
         return say("compare rtol", rtol=f"{RTOL:g}")
-    if restored:
-        return say("compare restored", figures=_figures(figures))
-    return say("compare typed", figures=_figures(figures))
+    restored = [
+        m.figures
+        for c, m in zip(comps, agreement, strict=True)
+        if m is not None and m.how == "figures" and m.figures > _own_figures(c)
+    ]
+    if restored:  # a rounding whose trailing zeros the float dropped
+        matched = [m.figures for m in agreement if m is not None and m.how == "figures"]
+        return say("compare restored", figures=_summary(matched))
+    return say("compare typed", figures=_summary(figures))
 
 
-def _figures(n: int) -> str:
-    return say("figure" if n == 1 else "figures", n=n)
-
-
-def _correct_numeric(
-    n: int, a: np.ndarray, expected: np.ndarray, figures: int | None, restored: int | None
-) -> str:
-    if figures is None:
+def _correct_numeric(n: int, comps, right) -> str:
+    matched = [m.figures for m in right if m.how == "figures"]
+    if not matched:  # exact, or computed: nothing was rounded
         return say("line", n=n, verdict=say("correct rtol", rtol=f"{RTOL:g}"))
-    if restored:  # the student's rounding, whose zeros the float dropped
-        return say("line", n=n, verdict=say("correct restored", figures=_figures(figures)))
-    agree = figures
-    while agree > 1 and np.max(np.abs(a - expected)) > _unit(a, agree) * (1 + 1e-9):
-        agree -= 1
-    if agree == figures:
-        return say("line", n=n, verdict=say("correct typed", figures=_figures(figures)))
-    verdict = say("correct partly", agree=_figures(agree), given=figures, rtol=f"{RTOL:g}")
-    return say("line", n=n, verdict=verdict)
+    restored = any(
+        m.how == "figures" and m.figures > _own_figures(c)
+        for c, m in zip(comps, right, strict=True)
+    )
+    key = "correct restored" if restored else "correct typed"
+    return say("line", n=n, verdict=say(key, figures=_summary(matched)))
 
 
-def _relative_gap(answer: np.ndarray, target, scale: float) -> float:
-    """|answer - target| relative to the target's size (the answer's scale if it is zero)."""
-    target = np.asarray(target, dtype=float)
-    size = float(np.linalg.norm(target)) or scale
-    return float(np.linalg.norm(answer - target)) / size
+def _close(comps, expected, own) -> list[int] | None:
+    """The indices of the components that miss, if each of them is close: a typed one
+    within FEW_UNITS units of its last figure (and typed to MIN_FIGURES at least), a computed
+    one within ROUGH_RTOL of its size; ``None`` if one of them is not close."""
+    target = np.asarray(expected, dtype=float).ravel()
+    tmax = float(np.max(np.abs(target)))
+    off = []
+    for i, ((a, typed), t, m) in enumerate(zip(comps, target.tolist(), own, strict=True)):
+        if m is not None:
+            continue
+        if typed is None:
+            near = abs(a - t) <= ROUGH_RTOL * max(abs(t), TINY * tmax)
+        else:
+            k = figures_of(typed)
+            near = bool(k) and k >= MIN_FIGURES and abs(a - t) <= FEW_UNITS * _unit(typed, k)
+        if not near:
+            return None
+        off.append(i)
+    return off
+
+
+#: the names of a vector's components and a matrix's columns, as hints say them
+_PARTS = {"vector": ("components", ("x", "y", "z")), "matrix": ("columns", ("1st", "2nd", "3rd"))}
+_PARTS["expression vector"] = _PARTS["vector"]
+
+
+def _rounded(ex: Exercise, comps, own, off: list[int]) -> Target:
+    """The "rounded" hint for a close answer: for a typed one, which component misses its
+    last figures (when one does); for a computed one, how closely it agrees."""
+    typed_off = [i for i in off if comps[i][1] is not None]
+    if not typed_off:
+        target = np.asarray(ex.expected, dtype=float).ravel()
+        tmax = float(np.max(np.abs(target)))
+        gap = max(abs(comps[i][0] - target[i]) / max(abs(target[i]), TINY * tmax) for i in off)
+        missed = say("rounded rtol", rtol=f"{RTOL:g}")
+        return Target("rounded", None, say("rounded", parts=_agreement(gap), missed=missed))
+    which = ""
+    if ex.kind in _PARTS and len(off) == 1:
+        parts, names = _PARTS[ex.kind]
+        index = off[0] if ex.kind == "vector" else off[0] % 3  # a matrix: its column
+        which = say(f"close which {parts}", name=say(f"part {names[index]}"))
+    figures = _summary([figures_of(comps[i][1]) for i in typed_off])
+    return Target("rounded", None, say("close typed", which=which, figures=figures))
 
 
 def _agreement(gap: float) -> int:
@@ -418,40 +492,32 @@ def _agreement(gap: float) -> int:
     return 10 ** min(max(k, 1), round(-math.log10(RTOL)) - 1)
 
 
-def _rounded(gap: float, figures: int | None) -> Target:
-    """The "rounded" hint for an answer off by ``gap``, relative to the expected size."""
-    if figures is None:
-        missed = say("rounded rtol", rtol=f"{RTOL:g}")
-    else:
-        missed = say("rounded typed", figures=_figures(figures))
-    return Target("rounded", None, say("rounded", parts=_agreement(gap), missed=missed))
-
-
 def _too_few(figures: int) -> Target:
     return Target("rounded", None, say("too few", figures=_figures(figures), least=MIN_FIGURES))
 
 
-def _agreeing_parts(ex: Exercise, answer, tolerance: float) -> str:
-    """A sentence naming the components (or columns) that already agree, if any."""
-    if ex.kind == "vector":
-        same = [abs(a - e) <= tolerance for a, e in zip(answer, ex.expected, strict=True)]
-        parts = "components"
-    elif ex.kind == "expression vector":
-        same = [bool(_is_zero(a - e, e)) for a, e in zip(answer, ex.expected, strict=True)]
-        parts = "components"
-    elif ex.kind == "matrix":
-        same = [
-            bool(np.max(np.abs(answer[:, k] - ex.expected[:, k])) <= tolerance) for k in range(3)
-        ]
-        parts = "columns"
-    else:
+def _figures(n: int) -> str:
+    return say("figure" if n == 1 else "figures", n=n)
+
+
+def _agreeing_parts(ex: Exercise, same: list[bool]) -> str:
+    """A sentence saying which component (or column) of a wrong answer is the odd one: the
+    one that does not agree when the others do, the one that does when the others do not,
+    or none; at most one is named."""
+    if ex.kind not in _PARTS:
         return ""
-    names = ("x", "y", "z") if parts == "components" else ("1st", "2nd", "3rd")
-    good = [say(f"part {n}") for n, s in zip(names, same, strict=True) if s]
-    if len(good) == 3:
+    parts, names = _PARTS[ex.kind]
+    if ex.kind == "matrix":
+        same = [all(same[3 * row + k] for row in range(3)) for k in range(3)]
+    good = [n for n, s in zip(names, same, strict=True) if s]
+    bad = [n for n, s in zip(names, same, strict=True) if not s]
+    if not bad:
         return ""
-    how = {0: "none", 1: "one"}.get(len(good), "many")
-    return say(f"agree {how} {parts}", names=say("and").join(good))
+    if len(bad) == 1:
+        return say(f"disagree one {parts}", names=say(f"part {bad[0]}"))
+    if len(good) == 1:
+        return say(f"agree one {parts}", names=say(f"part {good[0]}"))
+    return say(f"agree none {parts}")
 
 
 # ----------------------------------------------------------------------------- expressions
@@ -459,14 +525,15 @@ def _agreeing_parts(ex: Exercise, answer, tolerance: float) -> str:
 
 def _is_zero(difference: sp.Expr, target: sp.Expr) -> str:
     """ "exact" if the difference expands to 0, "points" if it is 0 at N_POINTS random
-    rational points (exactly where the value is rational, to 30 digits otherwise; to 1e-9
-    relative if it holds floats), "" if it is not zero."""
+    rational points (exactly where the value is rational, to 30 digits otherwise), "near" if
+    it holds floats and is below 1e-9 of the answer's size there, "" if it is not zero."""
     difference = sp.expand(difference)
     if difference == 0:
         return "exact"
     symbols = sorted(difference.free_symbols | target.free_symbols, key=str)
     floats = bool(difference.atoms(sp.Float))
     rng = random.Random(SEED)
+    how = "points"
     for _ in range(N_POINTS):
         point = {s: sp.Rational(rng.randint(-40, 40), rng.randint(1, 9)) for s in symbols}
         value = difference.xreplace(point)
@@ -480,22 +547,27 @@ def _is_zero(difference: sp.Expr, target: sp.Expr) -> str:
         scale = abs(complex(target.xreplace(point).evalf(30)))
         if size > (1e-9 * (1 + scale) if floats else 1e-20 * (1 + scale)):
             return ""
-    return "points"
+        if floats and size > 1e-20 * (1 + scale):
+            how = "near"  # not 0: below the tolerance only
+    return how
 
 
 def equal_symbolic(ex: Exercise, answer, target) -> str:
-    """How an expression answer (or list of them) equals ``target``: "exact", "points" or ""."""
+    """How an expression answer (or list of them) equals ``target``: "exact", "points",
+    "near" or ""."""
     if ex.kind == "expression":
         return _is_zero(answer - target, target)
     ways = [_is_zero(a - t, t) for a, t in zip(answer, target, strict=True)]
     if not all(ways):
         return ""
-    return "points" if "points" in ways else "exact"
+    return next((how for how in ("near", "points") if how in ways), "exact")
 
 
 def _symbolic_correct(how: str) -> str:
-    """The verdict on a right expression: "exact" (it expands to 0) or "points"."""
-    return say("correct points", count=N_POINTS) if how == "points" else say("correct exact")
+    """The verdict on a right expression: "exact" (it expands to 0), "points" or "near"."""
+    if how == "exact":
+        return say("correct exact")
+    return say(f"correct {how}", count=N_POINTS)
 
 
 def _judge_symbolic(ex: Exercise, answer) -> CheckResult:
@@ -514,7 +586,8 @@ def _judge_symbolic(ex: Exercise, answer) -> CheckResult:
     for mistake in ex.mistakes:
         if equal_symbolic(ex, answer, mistake.value):
             return _incorrect(ex, compare, mistake)
-    return _generic(ex, compare, _agreeing_parts(ex, answer, 0.0))
+    same = [bool(_is_zero(a - e, e)) for a, e in zip(answer, ex.expected, strict=True)]
+    return _generic(ex, compare, _agreeing_parts(ex, same))
 
 
 def _reduce_on_unit_axis(ex: Exercise, answer):
@@ -543,21 +616,26 @@ def _reduce_on_unit_axis(ex: Exercise, answer):
 
 
 def _judge_choices(ex: Exercise, answer: tuple[frozenset, ...]) -> CheckResult:
-    wrong = []
-    for label, given, right in zip(ex.labels, answer, ex.expected, strict=True):
-        for term in sorted(given ^ right):
-            wrong.append((label, term))
+    """Right or not, situation by situation. The hint names one situation only, the first
+    not yet right, and in it one term the answer lists wrongly as vanishing (with why it
+    does not), or else says that a term that vanishes is missing, never which: the key is
+    not given away."""
     n, count = ex.number, len(ex.labels)
+    wrong = [
+        (label, given, right)
+        for label, given, right in zip(ex.labels, answer, ex.expected, strict=True)
+        if given != right
+    ]
     if not wrong:
         verdict = say("correct situations", count=count)
         return CheckResult(n, "correct", say("line", n=n, verdict=verdict))
-    right = count - len({label for label, _ in wrong})
-    hints = say("sentence gap").join(ex.choice_hints[w] for w in wrong)
-    verdict = say("situations right", right=right, count=count)
-    hint = say("revisit", hint=hints, where=ex.practises)
-    return CheckResult(
-        n,
-        "incorrect",
-        say("line with hint", n=n, verdict=verdict, hint=hint),
-        ":".join(wrong[0]) if len(wrong) == 1 else "choices",
-    )
+    label, given, right = wrong[0]
+    extra = sorted(given - right)
+    if extra:
+        hint, name = ex.choice_hints[label, extra[0]], f"{label}:{extra[0]}"
+    else:
+        hint, name = say("ex16 missing", label=label, generic=ex.generic_hint), f"{label}:missing"
+    good = count - len(wrong)
+    verdict = say("situations right" if good else "situations none right", right=good, count=count)
+    hint = say("revisit", hint=hint, where=ex.practises)
+    return CheckResult(n, "incorrect", say("line with hint", n=n, verdict=verdict, hint=hint), name)

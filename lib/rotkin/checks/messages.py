@@ -50,39 +50,69 @@ def columns(text: str) -> int:
     return sum(2 if unicodedata.east_asian_width(c) in "WF" else 1 for c in text)
 
 
-#: a line must not start with these (Japanese line breaking, 禁則)
-_NO_START = set(
-    "、。，．・：；？！）」』】〕〉》”’ー々ゝゞぁぃぅぇぉっゃゅょゎァィゥェォッャュョヮ,.:;!?)]}"
-)
-#: a line must not end with these
-_NO_END = set("（「『【〔〈《“‘([{")
-
-
-def _chunks(line: str) -> list[str]:
-    """Pieces a Japanese line may break between: each wide character alone, each run of
-    ASCII kept whole (a word, a formula such as 2 ω × v_rel stays breakable at its spaces)."""
-    out: list[str] = []
-    for c in line:
-        wide = unicodedata.east_asian_width(c) in "WF"
-        if out and not wide and c != " " and out[-1][-1] != " " and not _is_wide(out[-1][-1]):
-            out[-1] += c
-        elif out and c in _NO_START:
-            out[-1] += c
-        elif out and out[-1][-1] in _NO_END:
-            out[-1] += c
-        else:
-            out.append(c)
-    return out
+#: a Japanese line may break after these (and the closing marks that follow them)
+_BREAK_AFTER = set("、。")
+#: closing marks that stay with the 、 or 。 before them
+_CLOSING = set("）」』】〕〉》”’)]}")
 
 
 def _is_wide(c: str) -> bool:
     return unicodedata.east_asian_width(c) in "WF"
 
 
+def _chunks(line: str) -> list[str]:
+    """Pieces a Japanese line may break between: it breaks only after 、 or 。 (with the
+    closing marks after them) and at a space between Japanese text and a formula or word,
+    never inside a word or a formula (2 ω × v_rel keeps its inner spaces).
+
+    >>> _chunks("項 2 ω × v_rel が抜けている。ノートブック")
+    ['項 ', '2 ω × v_rel ', 'が抜けている。', 'ノートブック']
+    """
+    out: list[str] = []
+    current = ""
+    for i, c in enumerate(line):
+        current += c
+        after = line[i + 1] if i + 1 < len(line) else ""
+        if c in _BREAK_AFTER or (c in _CLOSING and current[:-1][-1:] in _BREAK_AFTER | _CLOSING):
+            if after not in _CLOSING:
+                out.append(current)
+                current = ""
+        elif c == " " and after and after != " ":
+            before = line[i - 1] if i else ""
+            if _is_wide(before) or _is_wide(after):  # between Japanese and a formula
+                out.append(current)
+                current = ""
+    if current:
+        out.append(current)
+    return out
+
+
+def _split_long(chunk: str, width: int) -> list[str]:
+    """A piece wider than a whole line, cut at its spaces (a long formula), else between
+    characters: the last resort, never met by the catalog's own texts."""
+    pieces, current = [], ""
+    for word in re.split(r"(?<= )", chunk):
+        if current and columns(current + word) > width:
+            pieces.append(current)
+            current = ""
+        current += word
+    pieces.append(current)
+    out = []
+    for piece in pieces:
+        while columns(piece) > width:
+            cut = max(n for n in range(1, len(piece) + 1) if columns(piece[:n]) <= width)
+            out.append(piece[:cut])
+            piece = piece[cut:]
+        out.append(piece)
+    return out
+
+
 def _wrap_wide(line: str, width: int, indent: str) -> str:
     lines, current = [], ""
-    for chunk in _chunks(line):
-        if current and columns(current + chunk) > width:
+    room = width - columns(indent)
+    chunks = [p for chunk in _chunks(line) for p in _split_long(chunk, room)]
+    for chunk in chunks:
+        if current.strip() and columns((current + chunk).rstrip(" ")) > width:
             lines.append(current.rstrip(" "))
             current = indent + chunk.lstrip(" ")
         else:
@@ -92,9 +122,9 @@ def _wrap_wide(line: str, width: int, indent: str) -> str:
 
 
 def wrap(line: str, width: int) -> str:
-    """One verdict line wrapped at ``width`` columns: at word boundaries in English, between
-    characters in Japanese (never before 。 or 、); a hint's continuation lines sit under its
-    first word. Decided by the line itself, not the language in use (a verdict printed after
+    """One verdict line wrapped at ``width`` columns: at word boundaries in English; in
+    Japanese only after 、 or 。 or at a space next to Japanese text, never inside a word or a
+    formula (:func:`_chunks`); a hint's continuation lines sit under its first word. Decided by the line itself, not the language in use (a verdict printed after
     the language changed keeps its own)."""
     labels = [HINT_LABELS[lang] for lang in LANGUAGES]
     label = next((h for h in labels if line.startswith(h)), "")
@@ -202,6 +232,7 @@ entries(
         "compare restored": {"en": "compared to {figures}", "ja": "有効数字 {figures}で比較"},
         "figure": {"en": "{n} figure", "ja": "{n} 桁"},
         "figures": {"en": "{n} figures", "ja": "{n} 桁"},
+        "figures range": {"en": "{lo} to {hi} figures", "ja": "{lo}〜{hi} 桁"},
         # correct
         "correct rtol": {
             "en": "correct ✓ (compared to a relative tolerance of {rtol})",
@@ -215,11 +246,6 @@ entries(
             "en": "correct ✓, to the {figures} you gave",
             "ja": "正解 ✓（入力した有効数字 {figures}まで一致）",
         },
-        "correct partly": {
-            "en": "correct ✓, to {agree} of the {given} you gave (within the relative "
-            "tolerance {rtol})",
-            "ja": "正解 ✓（入力した {given} 桁のうち {agree}まで一致。相対誤差 {rtol} 以内）",
-        },
         # the typing hints (they name no notebook: the working is not in question)
         "rounded": {
             "en": "close: your answer agrees to about 1 part in {parts}, but not to {missed}. "
@@ -232,6 +258,24 @@ entries(
         },
         "rounded rtol": {"en": "{rtol}", "ja": "相対誤差 {rtol} の精度"},
         "rounded typed": {"en": "the {figures} you gave", "ja": "入力した有効数字 {figures}"},
+        "close typed": {
+            "en": "close: {which}each component must be the answer rounded or cut off to the "
+            "figures you gave ({figures}). Did you round a number on the way, or use a "
+            "constant other than the one the statement gives? Compute it in Python and assign "
+            "the result itself.",
+            "ja": "惜しい。{which}各成分は、正しい答えを入力した有効数字（{figures}）に四捨五入"
+            "したものか、切り捨てたものでなければならない。途中で数値を丸めたり、"
+            "問題文と異なる定数を使ったりしていないか。Python で計算し、その結果をそのまま代入"
+            "するとよい。",
+        },
+        "close which components": {
+            "en": "the {name} component is a few units off in its last figure; ",
+            "ja": "{name}が最後の桁で数単位ずれている。",
+        },
+        "close which columns": {
+            "en": "the {name} column is a few units off in its last figures; ",
+            "ja": "{name}が最後の桁で数単位ずれている。",
+        },
         "too few": {
             "en": "close, but you gave only {figures}: give at least {least} significant "
             "figures, or compute it in Python and assign the result itself.",
@@ -251,19 +295,18 @@ entries(
             "en": " The {names} component already agrees.",
             "ja": "{names}はすでに一致している。",
         },
+        "disagree one components": {
+            "en": " The other components agree; the {names} component does not yet.",
+            "ja": "ほかの成分は一致しているが、{names}はまだ一致していない。",
+        },
+        "disagree one columns": {
+            "en": " The other columns agree; the {names} column does not yet.",
+            "ja": "ほかの列は一致しているが、{names}はまだ一致していない。",
+        },
         "agree one columns": {
             "en": " The {names} column already agrees.",
             "ja": "{names}はすでに一致している。",
         },
-        "agree many components": {
-            "en": " The {names} components already agree.",
-            "ja": "{names}はすでに一致している。",
-        },
-        "agree many columns": {
-            "en": " The {names} columns already agree.",
-            "ja": "{names}はすでに一致している。",
-        },
-        "and": {"en": " and ", "ja": "と"},
         "sentence gap": {"en": " ", "ja": ""},
         "part x": {"en": "x", "ja": "x 成分"},
         "part y": {"en": "y", "ja": "y 成分"},
@@ -285,6 +328,12 @@ entries(
             "expected answer is 0 at each)",
             "ja": "正解 ✓（無作為に選んだ {count} 点で確認：どの点でも正しい答えとの差が 0 "
             "になる）",
+        },
+        "correct near": {
+            "en": "correct ✓ (checked at {count} random points: at each, the difference from "
+            "the expected answer is below 1e-9 of its size, as its floats allow)",
+            "ja": "正解 ✓（無作為に選んだ {count} 点で確認：どの点でも正しい答えとの差は、"
+            "浮動小数点数の誤差の範囲（その大きさの 1e-9 未満）に収まる）",
         },
         "constant": {
             "en": "your answer is a constant, but the answer depends on {names}.",
@@ -314,6 +363,10 @@ entries(
         "correct situations": {
             "en": "correct ✓ (all {count} situations)",
             "ja": "正解 ✓（{count} つの状況すべて）",
+        },
+        "situations none right": {
+            "en": "not yet ✗ (none of the {count} situations right yet)",
+            "ja": "まだ正解ではない ✗（{count} つの状況のどれもまだ正しくない）",
         },
         "situations right": {
             "en": "not yet ✗ ({right} of the {count} situations right)",
@@ -382,6 +435,11 @@ entries(
             "ja": "float で表せないほど大きな数が含まれている",
         },
         "nan": {"en": "it holds NaN or infinity", "ja": "NaN または無限大が含まれている"},
+        "masked": {
+            "en": "it is a masked array with masked (missing) entries; give every number",
+            "ja": "マスクされた（欠けた）成分をもつ masked array である。すべての数値を与える"
+            "こと",
+        },
         "nan division": {
             "en": "it holds NaN or infinity (did a division by zero happen?)",
             "ja": "NaN または無限大が含まれている（0 で割らなかったか）",
@@ -552,9 +610,15 @@ entries(
         },
         "string situation": {
             "en": "the entry for ({label}) is the string {text}; put the names in a list, "
-            "e.g. [{text}]",
+            "one string per name, e.g. {suggested}",
             "ja": "({label}) の答えが文字列 {text} になっている。"
-            "名前はリストに入れること（例：[{text}]）",
+            "名前は 1 つずつ文字列にしてリストに入れること（例：{suggested}）",
+        },
+        "meant name": {
+            "en": "a name for ({label}) is {name}: did you mean {meant}? The names are those "
+            "of rotkin.TERM_NAMES",
+            "ja": "({label}) の名前が {name} になっている。{meant} のことか。使える名前は "
+            "rotkin.TERM_NAMES のものである",
         },
         "is what situation": {
             "en": "the entry for ({label}) is {what}; give a list of names",

@@ -18,10 +18,10 @@ Strings are never evaluated.
 from __future__ import annotations
 
 import functools
-import math
 import numbers
+import re
 from dataclasses import dataclass
-from decimal import Decimal
+from decimal import Decimal, localcontext
 from fractions import Fraction
 
 import mpmath
@@ -46,11 +46,37 @@ class Malformed(Exception):
 
 @dataclass(frozen=True)
 class Numbers:
-    """A numeric answer: its values (shape (), (3,) or (3, 3)) and the significant figures
-    typed on its largest component (``None``: exact, or computed to full precision)."""
+    """A numeric answer: its values (shape (), (3,) or (3, 3)) and, component by component,
+    the decimal number the student typed (``typed``, an object array of ``Decimal``, or
+    ``None`` for a component computed to full precision, or an exact irrational number).
+
+    A float is read as its shortest decimal (``repr``), the way it was typed; an int, a
+    ``Fraction`` or a sympy ``Rational`` with a finite decimal as that decimal, exactly.
+    """
 
     values: np.ndarray
-    figures: int | None
+    typed: np.ndarray
+
+    @property
+    def figures(self) -> np.ndarray:
+        """The significant figures of each component as typed (``None``: computed; 0 for a
+        zero)."""
+        return np.array([figures_of(d) for d in self.typed.ravel()], dtype=object).reshape(
+            self.typed.shape
+        )
+
+
+def figures_of(typed: Decimal | None) -> int | None:
+    """The significant figures of a typed decimal (``None`` stays ``None``, 0 for zero).
+
+    >>> [figures_of(Decimal(t)) for t in ("0.01798", "2.50", "1E+2", "0")]
+    [4, 3, 1, 0]
+    """
+    if typed is None:
+        return None
+    if typed == 0:
+        return 0
+    return len("".join(map(str, typed.as_tuple().digits)).lstrip("0"))
 
 
 def read(ex, answer):
@@ -94,10 +120,24 @@ def typed_figures(text: str) -> int:
     return max(len(mantissa.strip("0")), 1)
 
 
-def _float_figures(value: float, text: str) -> int | None:
-    """The figures of a float as typed; FULL_PRECISION for a computed one, None for 0."""
-    figures = typed_figures(text)
-    return None if value == 0 else min(figures, FULL_PRECISION)
+def _typed_float(value: float, text: str, full: int = FULL_PRECISION) -> Decimal | None:
+    """A float as the decimal it was typed as (``text``, its shortest form), trailing zeros
+    dropped; ``None`` if it shows ``full`` significant figures or more (computed)."""
+    if typed_figures(text) >= full and value != 0:
+        return None
+    return Decimal(text).normalize()
+
+
+def _exact_decimal(value: Fraction) -> Decimal | None:
+    """An exact fraction as its decimal, if that is finite and shorter than FULL_PRECISION
+    figures; ``None`` otherwise (1/3, or a float's exact binary value: computed)."""
+    with localcontext() as context:
+        context.prec = 60
+        decimal = Decimal(value.numerator) / Decimal(value.denominator)
+    if Fraction(decimal) != value:
+        return None
+    decimal = decimal.normalize()
+    return decimal if (figures_of(decimal) or 0) < FULL_PRECISION else None
 
 
 def _translate(err: _inputs.BadInput, entry: bool = True) -> Malformed:
@@ -106,35 +146,38 @@ def _translate(err: _inputs.BadInput, entry: bool = True) -> Malformed:
     return Malformed(refusal(err.problem, entry))
 
 
-def _entry(value) -> tuple[float, int | None]:
-    """One component as a float and the figures it was typed with; or Malformed."""
+def _entry(value) -> tuple[float, Decimal | None]:
+    """One component as a float and the decimal it was typed as (:class:`Numbers`)."""
     if isinstance(value, (bool, np.bool_)):
         pass  # refused by _inputs below (a bool is an Integral)
     elif isinstance(value, (numbers.Integral, Fraction)):
         try:
-            return _finite(float(value)), None
+            number = _finite(float(value))
         except OverflowError:
             raise Malformed(say("too large")) from None
+        return number, _exact_decimal(Fraction(int(value)) if isinstance(value, numbers.Integral) else value)
     elif isinstance(value, Decimal):
         if not value.is_finite():
             raise Malformed(say("nan"))
-        digits = value.as_tuple().digits
-        figures = len("".join(map(str, digits)).lstrip("0")) or 1
-        return float(value), min(figures, FULL_PRECISION)
+        typed = value if (figures_of(value) or 0) < FULL_PRECISION else None
+        return float(value), typed
     elif isinstance(value, np.floating):
         number = _finite(float(value))
-        return number, _float_figures(number, np.format_float_scientific(value, unique=True))
+        full = min(FULL_PRECISION, np.finfo(value.dtype).precision)  # float32: 6
+        return number, _typed_float(number, np.format_float_positional(value, unique=True), full)
     elif isinstance(value, float):
-        return _finite(value), _float_figures(value, repr(value))
+        return _finite(value), _typed_float(value, repr(value))
     elif isinstance(value, mpmath.mpf):
         return _entry(float(value))
     elif isinstance(value, mpmath.mpc):
         raise Malformed(say("complex"))
     elif isinstance(value, sp.Float):  # typed as sp.Float(0.018), or computed with evalf
         return _entry(float(value))
+    elif isinstance(value, sp.Rational):  # an exact integer or fraction
+        return _entry(Fraction(int(value.p), int(value.q)))
     elif isinstance(value, numbers.Real) and not isinstance(value, sp.Basic):
         return _entry(float(value))
-    try:  # exact sympy numbers (an integer, a fraction, pi / 3), and every refusal
+    try:  # exact sympy numbers (pi / 3: computed to full precision), and every refusal
         return _inputs.real_number("checks", "answer", value), None
     except _inputs.BadInput as err:
         raise _translate(err) from None
@@ -147,7 +190,11 @@ def _finite(number: float) -> float:
 
 
 def _nested(value):
-    """Containers down to (float, figures) pairs, with the same nesting."""
+    """Containers down to (float, typed decimal) pairs, with the same nesting."""
+    if isinstance(value, np.ma.MaskedArray):
+        if np.ma.is_masked(value):
+            raise Malformed(say("masked"))
+        value = np.asarray(value)
     if isinstance(value, np.matrix):
         value = np.asarray(value)
     if isinstance(value, np.ndarray):
@@ -209,14 +256,18 @@ def read_numbers(kind: str, answer) -> Numbers:
     nested = _nested(answer)
     try:
         array = np.array(_strip(nested, 0), dtype=float)
-        figures = np.array(_strip(nested, 1), dtype=object)
+        typed = np.empty(array.shape, dtype=object)
+        if array.ndim:
+            typed[...] = _strip(nested, 1)
+        else:
+            typed[()] = _strip(nested, 1)
     except ValueError:
         raise Malformed(say("uneven")) from None
     want = SHAPES[kind]
     if array.shape != want:
         squeezed = [n for n in array.shape if n != 1]
         if kind != "matrix" and tuple(squeezed) == want:
-            array, figures = array.reshape(want), figures.reshape(want)  # a column, a row
+            array, typed = array.reshape(want), typed.reshape(want)  # a column, a row
         elif array.ndim == 0:
             raise Malformed(say("a single number"))
         elif array.ndim == 1:
@@ -228,24 +279,7 @@ def read_numbers(kind: str, answer) -> Numbers:
         array = _inputs.number_array("checks", "answer", array, want)  # the package's checks
     except _inputs.BadInput as err:
         raise _translate(err, entry=False) from None
-    return Numbers(array, _figures_typed(array, figures.ravel()))
-
-
-def _figures_typed(array: np.ndarray, figures) -> int | None:
-    """The significant figures typed on the largest component, counted down to the finest
-    decimal place typed on any component: [2.44, -4.6, 0.5] was typed as [2.44, -4.60, 0.50]
-    (a float keeps no trailing zero). ``None`` if any component was computed (shown with
-    FULL_PRECISION figures or more) or the largest is exact."""
-    values = np.abs(array.ravel())
-    largest = int(np.argmax(values))
-    if any(f is not None and f >= FULL_PRECISION for f in figures):
-        return None  # computed (in part, at least): it must agree to RTOL
-    if figures[largest] is None or values[largest] == 0:
-        return None
-    last = min(
-        math.floor(math.log10(v)) - f + 1 for v, f in zip(values, figures, strict=True) if f and v
-    )
-    return math.floor(math.log10(values[largest])) - last + 1
+    return Numbers(array, typed)
 
 
 def _strip(nested, index: int):
@@ -401,20 +435,51 @@ def _read_choices(ex, answer) -> tuple[frozenset, ...]:
     return tuple(_read_names(label, part) for label, part in zip(labels, parts, strict=True))
 
 
+#: words a student may use for a term, and the name they mean ("did you mean ...?")
+MEANT = {
+    "centrifugal": "centripetal",
+    "a_b": "origin",
+    "transport": "origin",
+    "tangential": "euler",
+    "a_rel": "relative",
+}
+
+
+def _term_name(text: str) -> str:
+    """A term name as typed, in any case and with spaces around it, as rotkin names it."""
+    return text.strip().lower()
+
+
+def _suggested(text: str) -> str:
+    """The list to suggest for a string typed where a list of names belongs: its words, if
+    each is a term name, else an example."""
+    words = [_term_name(w) for w in re.split(r"[\s,;]+", text.strip()) if w.strip()]
+    if words and all(w in TERM_NAMES for w in words):
+        return repr(words)
+    return repr(["origin", "euler"])
+
+
 def _read_names(label: str, part) -> frozenset:
     if part is None or part is Ellipsis:
         raise Malformed(say("empty situation", label=label))
     if isinstance(part, str):
-        raise Malformed(say("string situation", label=label, text=repr(part)))
+        raise Malformed(
+            say("string situation", label=label, text=repr(part), suggested=_suggested(part))
+        )
     if not isinstance(part, (list, tuple, set, frozenset)):
         raise Malformed(say("is what situation", label=label, what=_describe(part)))
     names = []
+    listed = ", ".join(map(repr, TERM_NAMES))
     for name in part:
+        key = _term_name(name) if isinstance(name, str) else name
+        if isinstance(key, str) and key in MEANT:
+            raise Malformed(
+                say("meant name", label=label, name=repr(name), meant=repr(MEANT[key]))
+            )
         try:
-            names.append(_inputs.choice("checks", "answer", name, TERM_NAMES))
+            names.append(_inputs.choice("checks", "answer", key, TERM_NAMES))
         except _inputs.BadInput as err:
-            listed = ", ".join(map(repr, TERM_NAMES))
-            if err.problem == f"must be one of {listed}; got {name!r}":
+            if err.problem == f"must be one of {listed}; got {key!r}":
                 raise Malformed(
                     say("unknown name", label=label, names=listed, name=repr(name))
                 ) from None
