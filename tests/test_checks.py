@@ -9,6 +9,7 @@ tests/test_checks_notebooks.py the two notebooks.
 
 from __future__ import annotations
 
+import ast
 import math
 import re
 from decimal import ROUND_DOWN, ROUND_HALF_EVEN, ROUND_HALF_UP, Decimal
@@ -575,3 +576,75 @@ def test_a_symbolic_verdict_says_how_it_was_compared():
     assert "exactly: the difference from the expected answer expands to 0" in exact
     sampled = checks.exercise_2(3 - 4 * sp.sin(phi / 2) ** 2).message
     assert "checked at 6 random points" in sampled
+
+
+# ----------------------------------------------------------------------------- issue 21's cases
+# Each typed answer of the issue, with the verdict it must get: its status and the named
+# mistake (the hint key); ``said`` and ``unsaid`` pin what the verdict must (not) say.
+
+
+def near_zero_trace():
+    """The trace with a float 1e-12 left in: right, but not "0 at each random point"."""
+    return 1 + 2 * sp.cos(phi) + sp.Float(1e-12)
+
+
+CASES = [
+    # (id, exercise, answer, status, hint key, said, unsaid)
+    ("rounded each to 3", 7, [-0.987, 1.63, 0], "correct", None, ["3 figures"], ["4 figures"]),
+    ("cut off each", 7, [-0.986, 1.632, 0], "correct", None, ["3 to 4 figures"], []),
+    ("5 never typed", 5, [-0.6505, 0, 2.51], "correct", None, ["3 to 4"], ["5 figures"]),
+    ("numpy's 1.11e-16", 13, [-7.857, 1.11e-16, -1.962], "correct", None, [], ["19 figures"]),
+    ("6.29 for 6.283", 14, [3, 6.29, 0.2], "incorrect", "rounded", ["y component"], ["✓"]),
+    ("0.0163 for 0.016206", 4, 0.0163, "incorrect", "rounded", ["3 figures"], ["✓"]),
+    ("[2.0, 6.0, 0.0]", 14, [2.0, 6.0, 0.0], "incorrect", None, ["None of the"], ["close"]),
+    ("cut off, not sidereal", 12, 0.0179, "correct", None, ["3 figures"], ["sidereal"]),
+    ("z 25 % off", 14, [3, 6.28, 0.15], "incorrect", None, ["the z component does"], ["close"]),
+    ("x, y right", 15, [0.431, 0.419, -0.0219], "incorrect", None, ["the z component"], []),
+    ("ints", 10, [-18, -11, -3], "incorrect", "rounded", ["only 2 figures"], ["1e-06"]),
+    ("floats", 10, [-18.0, -11.0, -3.0], "incorrect", "rounded", ["only 2 figures"], []),
+    ("Fraction", 4, Fraction(162, 10000), "correct", None, ["3 figures"], []),
+    ("Rational", 4, sp.Rational(162, 10000), "correct", None, ["3 figures"], []),
+    ("exact 1/3 is computed", 4, Fraction(1, 3), "incorrect", None, ["1e-06"], []),
+    ("eye is not degrees", 1, np.eye(3), "incorrect", None, ["None of the columns"], ["radians;"]),
+    ("20 digits", 12, Decimal(repr(d_12)) + Decimal("0E-20"), "correct", None, ["1e-06"], ["16"]),
+    ("float noise", 2, near_zero_trace(), "correct", None, ["below 1e-9"], ["is 0 at each"]),
+    ("empty 16", 16, [[], [], [], [], []], "incorrect", "a:missing", ["In (a)"], ["(b)", "a_B"]),
+    ("a wrong term", 16, [["origin", "relative", "euler", "coriolis", "centripetal"]] * 5,
+     "incorrect", "a:centripetal", ["In (a)", "does not vanish"], ["(b)"]),
+    ("any case", 16, [[t.upper() + " " for t in VANISH_16[k]] for k in "abcde"], "correct",
+     None, [], []),
+    ("Coriolis", 16, [[t.capitalize() for t in VANISH_16[k]] for k in "abcde"], "correct",
+     None, [], []),
+    ("centrifugal", 16, [["centrifugal"], [], [], [], []], "malformed", None,
+     ["did you mean 'centripetal'"], []),
+    ("a_B", 16, [["a_B"], [], [], [], []], "malformed", None, ["did you mean 'origin'"], []),
+    ("transport", 16, [["transport"], [], [], [], []], "malformed", None, ["'origin'"], []),
+    ("tangential", 16, [["tangential"], [], [], [], []], "malformed", None, ["'euler'"], []),
+    ("masked", 7, np.ma.array([1.0, 2, 3], mask=[0, 1, 0]), "malformed", None, ["masked"],
+     ["shape ()"]),
+    ("unmasked", 7, np.ma.array([-0.987, 1.63, 0]), "correct", None, [], []),
+]
+
+
+@pytest.mark.parametrize(
+    "number, answer, status, hint_name, said, unsaid",
+    [pytest.param(*case[1:], id=case[0]) for case in CASES],
+)
+def test_each_case_of_the_issue_gets_the_verdict_the_rule_says(
+    number, answer, status, hint_name, said, unsaid
+):
+    result = checks.check(number, answer)
+    assert (result.status, result.hint_name) == (status, hint_name), result.message
+    for text in said:
+        assert text in result.message, (text, result.message)
+    for text in unsaid:
+        assert text not in result.message, (text, result.message)
+
+
+def test_the_string_hint_of_exercise_16_suggests_an_answer_that_is_read():
+    """'origin relative euler coriolis' typed as one string: the list suggested is accepted."""
+    result = checks.exercise_16(["origin relative euler coriolis", [], [], [], []])
+    assert result.status == "malformed"
+    suggested = re.search(r"e\.g\. (\[.*?\])", result.message.replace("\n", " ")).group(1)
+    answer = [ast.literal_eval(suggested), *(VANISH_16[k] for k in "bcde")]
+    assert checks.exercise_16(answer).correct, suggested

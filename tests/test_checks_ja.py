@@ -18,7 +18,7 @@ import rotkin
 from checks_answers import MISTAKES, each_mistake
 from rotkin import _inputs, checks
 from rotkin.checks import messages
-from test_checks import RIGHT
+from test_checks import CASES, RIGHT
 from test_checks_reading import malformed_cases
 
 pytestmark = pytest.mark.filterwarnings("ignore:the matrix subclass:PendingDeprecationWarning")
@@ -195,8 +195,12 @@ def test_the_statuses_read_naturally():
         in checks.exercise_2(3 - 4 * sp.sin(sp.Symbol("phi") / 2) ** 2).message
     )
     result = checks.exercise_16([[], [], [], [], []])
-    assert "5 つの状況のうち 0 つが正しい" in result.message
-    assert "(a) では a_B は 0 になる。" in result.message
+    assert "5 つの状況のどれもまだ正しくない" in result.message and "0 つ" not in result.message
+    assert "(a) では、0 になる項がリストに足りない。" in result.message
+    assert "a_B" not in result.message  # the key is not given away
+    result = checks.exercise_16([["origin", "centripetal"], [], [], [], []])
+    assert "5 つの状況のうち 0 つ" not in result.message
+    assert "(a) では ω × (ω × r) は 0 にならない。" in result.message
 
 
 def test_a_short_answer_that_does_not_agree_is_not_called_close_in_japanese():
@@ -223,3 +227,43 @@ def test_the_unanswered_verdict_keeps_each_sentence_on_one_line(number):
     printed = str(checks.check(number, None)).split("\n")
     assert printed == checks.check(number, None).message.split("\n")
     assert all(line.endswith("。") for line in printed), printed
+
+
+@pytest.mark.parametrize(
+    "number, answer, status, hint_name",
+    [pytest.param(*case[1:5], id=case[0]) for case in CASES],
+)
+def test_each_case_of_the_issue_gets_the_same_verdict_in_japanese(number, answer, status, hint_name):
+    rotkin.use_language("ja")
+    result = checks.check(number, answer)
+    assert (result.status, result.hint_name) == (status, hint_name), result.message
+    assert JAPANESE.search(result.message) and "0 つ" not in result.message
+
+
+def breaks(printed: str, message: str) -> list[tuple[str, str]]:
+    """Where ``printed`` breaks a line of ``message``: (the text before, the text after)."""
+    lines = printed.split("\n")
+    return [(a.rstrip(), b.lstrip()) for a, b in zip(lines, lines[1:], strict=False)]
+
+
+def is_wide(c: str) -> bool:
+    return messages.columns(c) == 2
+
+
+@each_mistake(MISTAKES)
+def test_japanese_lines_break_only_after_a_comma_or_stop_or_at_a_space(number, answer, hint_name):
+    """Never inside a word (ノート⏎ブック) or a formula (α ×⏎ r): a break comes after 、 or
+    。 (and the closing marks after them), or where a space stood beside Japanese text."""
+    rotkin.use_language("ja")
+    result = checks.check(number, answer)
+    flat = " ".join(result.message.split("\n"))
+    for before, after in breaks(str(result), result.message):
+        if not before or not after:
+            continue
+        if before[-1] in "、。）」" or before.endswith("ヒント："):
+            continue
+        assert before[-8:] + " " + after[:8] in flat, (before, after)  # a space stood there
+        assert is_wide(before[-1]) or is_wide(after[0]), (before, after)  # not mid-formula
+    printed = str(result).split("\n")
+    for word in ("ノートブック", "α × r", "数値", "2 ω × v_rel", "コリオリの加速度"):
+        assert flat.count(word) == sum(line.count(word) for line in printed), (word, printed)

@@ -140,7 +140,7 @@ def test_malformed_messages_say_what_is_wrong():
     assert "sp.Function('theta')(t)" in message
     # a third derivative is read (it is wrong, not unreadable)
     result = checks.exercise_9([ax_9 + th.diff(t, 3), ay_9, az_9])
-    assert result.status == "incorrect" and "y and z components already agree" in result.message
+    assert result.status == "incorrect" and "the x component does not yet" in result.message
     # a shape message says what the answer is, and then once what the exercise asks for
     message = checks.exercise_1(np.eye(2)).message
     assert "it is a numpy array of shape 2x2." in message and message.count("asks for") == 1

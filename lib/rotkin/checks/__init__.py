@@ -18,22 +18,28 @@ computed from the exercise's data and the rotkin functions. The check returns a
 
 How answers are compared:
 
-* **numbers, vectors, matrices**: correct when the answer agrees with the expected one to
-  the precision it was typed with (one unit of the last significant figure of its largest
-  component), if that is at least 3 significant figures; an exact answer, or one computed
-  to full precision, must agree to ``RTOL`` = 1e-6 relative. The verdict says how many
-  figures agree. A named mistake is recognised when rounded too; of the targets an answer
-  agrees with, the nearest wins. A float keeps no trailing zero (0.0180 is 0.018): an
-  answer with fewer than 3 figures that is a target correctly rounded to 3 figures or more
-  counts as that many ("correct ✓, to 3 figures"). Other answers with fewer than 3 figures,
-  or close but not to their own precision: the ``rounded`` hint.
+* **numbers, vectors, matrices**, component by component: a number typed with k ≥ 3
+  significant figures is correct when it is the answer rounded to k figures, or cut off to
+  k figures (``MIN_FIGURES`` = 3), each component on its own figures. A component whose
+  answer is zero or tiny (below 10⁻³ of the largest) is judged at the place of the last
+  figure of the largest one; a computed one (15 figures or more) must agree to ``RTOL`` =
+  1e-6 of the vector's size; an int, a ``Fraction`` or a sympy ``Rational`` is an exact
+  value, correct when it is the answer or its rounding at some k ≥ 3. A float keeps no
+  trailing zero (0.0180 is 0.018): a component that is the answer's rounding at more
+  figures than it shows counts so ("correct ✓, to 3 figures"). The right answer at the
+  figures typed wins: fewer than 3 figures get the ``rounded`` hint ("give at least 3");
+  a named mistake is recognised only when the answer is that mistake by the same rule
+  (the nearest, if several); "close" (the ``rounded`` hint) is each component within a
+  few units of its last figure, and names the one component that misses, if one does.
 * **expressions**: symbols are matched by name (``phi``, ``omega_x``, the functions
   ``theta(t)`` and ``Omega(t)``), then the difference from the target is expanded; if that
   is not already 0, it is evaluated at 6 random rational points (a fixed seed), and the
-  verdict says so. An answer to exercise 2 that still holds C_x, C_y, C_z is first reduced
+  verdict says so (and, for an answer that holds floats, that it is 0 only to 1e-9). An answer to exercise 2 that still holds C_x, C_y, C_z is first reduced
   with C_x^2 + C_y^2 + C_z^2 = 1 (:func:`rotkin.reduce_trig`).
-* **term sets** (exercise 16): one collection of term names per situation, compared as sets,
-  with a hint for each wrong choice.
+* **term sets** (exercise 16): one collection of term names per situation (any case, spaces
+  around allowed; "centrifugal", "a_B", "transport", "tangential" get a "did you mean"),
+  compared as sets. The hint names one situation only, the first not yet right, and in it
+  one term listed wrongly, or says that a term that vanishes is missing, never which.
 
 Every verdict, hint and reason is an entry of :mod:`rotkin.text`'s catalog (:mod:`.messages`
 and each exercise module register theirs): after ``rotkin.use_language("ja")`` they come out

@@ -5,11 +5,12 @@ answer, named mistakes and hints) that a builder in one of the exercise modules 
 registers with :func:`exercise`; :func:`check` reads the answer (:mod:`.reading`), judges it
 here and returns a :class:`CheckResult`, whose printed form is the verdict.
 
-The grading rule for numbers, vectors and matrices: an answer is correct when it agrees with
-the expected one to the precision the student typed (within one unit of the last figure of
-its largest component), if that is at least 3 significant figures; an answer computed to
-full precision (or exact) must agree to ``RTOL`` relative. Of the targets (the expected answer
-and each named mistake) that an answer agrees with, the nearest wins.
+The grading rule for numbers, vectors and matrices, component by component: a number typed
+with k >= 3 significant figures is correct when it is the answer rounded, or cut off, to k
+figures; a tiny component at the place of the largest one; a computed one within ``RTOL`` of
+the vector's size; an exact value (int, Fraction, Rational) when it is the answer or its
+rounding at some k >= 3. The right answer at the figures typed wins over any named mistake,
+which is recognised by the same rule (see the "numbers" part below).
 """
 
 from __future__ import annotations
