@@ -648,3 +648,25 @@ def test_the_string_hint_of_exercise_16_suggests_an_answer_that_is_read():
     suggested = re.search(r"e\.g\. (\[.*?\])", result.message.replace("\n", " ")).group(1)
     answer = [ast.literal_eval(suggested), *(VANISH_16[k] for k in "bcde")]
     assert checks.exercise_16(answer).correct, suggested
+
+
+def test_the_readme_and_06_state_the_rule_the_code_applies():
+    """The one-sentence rule, in both languages, says what the engine does."""
+    root = __import__("pathlib").Path(__file__).resolve().parents[1]
+    readme = " ".join((root / "README.md").read_text(encoding="utf-8").split())
+    rule = readme[readme.index("The grading rule:") :]
+    rule = rule[: rule.index("(the verdict says which).")]
+    for said in ("each component of a vector or matrix on its own", "rounded or cut off",
+                 "at least 3", "10⁻³ of the largest", "relative 10⁻⁶", "exact value"):
+        assert said in rule, said
+    ja = readme[readme.index("数値の答えは") :]
+    ja = ja[: ja.index("。")]
+    for said in ("成分ごとに", "四捨五入", "切り捨て", "3 桁以上", "10⁻³", "10⁻⁶"):
+        assert said in ja, said
+    assert (checks.MIN_FIGURES, checks.RTOL, checks.engine.TINY) == (3, 1e-6, 1e-3)
+    for path, words in (
+        (root / "notebooks" / "06_exercises.ipynb", ("rounded or cut off", "10⁻³", "10⁻⁶")),
+        (root / "notebooks" / "ja" / "06_exercises.ipynb", ("四捨五入", "切り捨て", "10⁻³")),
+    ):
+        text = path.read_text(encoding="utf-8")
+        assert all(w in text for w in words), path.name
