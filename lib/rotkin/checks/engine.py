@@ -478,7 +478,8 @@ def _rounded(ex: Exercise, comps, own, off: list[int]) -> Target:
         index = off[0] if ex.kind == "vector" else off[0] % 3  # a matrix: its column
         which = say(f"close which {parts}", name=say(f"part {names[index]}"))
     figures = _summary([figures_of(comps[i][1]) for i in typed_off])
-    return Target("rounded", None, say("close typed", which=which, figures=figures))
+    each = say("close each number" if ex.kind == "number" else "close each component")
+    return Target("rounded", None, say("close typed", which=which, each=each, figures=figures))
 
 
 def _agreement(gap: float) -> int:

@@ -259,15 +259,17 @@ entries(
         "rounded rtol": {"en": "{rtol}", "ja": "相対誤差 {rtol} の精度"},
         "rounded typed": {"en": "the {figures} you gave", "ja": "入力した有効数字 {figures}"},
         "close typed": {
-            "en": "close: {which}each component must be the answer rounded or cut off to the "
+            "en": "close: {which}{each} must be the answer rounded or cut off to the "
             "figures you gave ({figures}). Did you round a number on the way, or use a "
             "constant other than the one the statement gives? Compute it in Python and assign "
             "the result itself.",
-            "ja": "惜しい。{which}各成分は、正しい答えを入力した有効数字（{figures}）に四捨五入"
+            "ja": "惜しい。{which}{each}は、正しい答えを入力した有効数字（{figures}）に四捨五入"
             "したものか、切り捨てたものでなければならない。途中で数値を丸めたり、"
             "問題文と異なる定数を使ったりしていないか。Python で計算し、その結果をそのまま代入"
             "するとよい。",
         },
+        "close each number": {"en": "a number", "ja": "数値"},
+        "close each component": {"en": "each component", "ja": "各成分"},
         "close which components": {
             "en": "the {name} component is a few units off in its last figure; ",
             "ja": "{name}が最後の桁で数単位ずれている。",
