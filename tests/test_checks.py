@@ -670,3 +670,50 @@ def test_the_readme_and_06_state_the_rule_the_code_applies():
     ):
         text = path.read_text(encoding="utf-8")
         assert all(w in text for w in words), path.name
+
+
+def test_no_hint_of_exercise_16_names_more_than_one_situation_or_a_missing_term():
+    """Whatever the answer, the hint names one situation, the first not yet right, and never
+    the name of a term missing from it (the key is not given away)."""
+    import itertools
+
+    names = list(rotkin.TERM_NAMES)
+    for picks in itertools.islice(itertools.product([(), ("origin",), ("euler", "coriolis")],
+                                                    repeat=5), 0, None, 7):
+        answer = [list(p) for p in picks]
+        result = checks.exercise_16(answer)
+        if result.correct:
+            continue
+        hint = result.message.split("Hint: ")[1]
+        labels = re.findall(r"\(([a-e])\)", hint)
+        assert len(set(labels)) == 1, hint
+        label = labels[0]
+        wrong = [k for k, p in zip("abcde", picks, strict=True) if set(p) != set(VANISH_16[k])]
+        assert label == wrong[0], (label, wrong)
+        missing = set(VANISH_16[label]) - set(picks["abcde".index(label)])
+        for term in missing:
+            assert checks.concepts.TERM_TEXT[term] not in hint, (term, hint)
+        assert result.hint_name.split(":")[1] in [*names, "missing"]
+
+
+def test_the_statements_say_what_the_checks_assume():
+    """α's direction (10, 11), no sideslip (11, 15), the accepted names (16), g₀ and the
+    plumb-line g (12): in both editions, in the exercises and the solutions alike."""
+    import nbformat
+
+    root = __import__("pathlib").Path(__file__).resolve().parents[1] / "notebooks"
+    wanted = {
+        "en": {10: ["−z"], 11: ["sideslip", "−z"], 15: ["sideslip"], 12: ["g₀"],
+               16: ['"euler"', '"relative"', "any case"]},
+        "ja": {10: ["−z"], 11: ["横すべり", "−z"], 15: ["横すべり"], 12: ["g_0"],
+               16: ['"euler"', '"relative"', "大文字・小文字"]},
+    }
+    for lang, prefix in (("en", "## Exercise "), ("ja", "## 演習問題 ")):
+        folder = root if lang == "en" else root / "ja"
+        for path in (folder / "06_exercises.ipynb",
+                     folder / "solutions" / "06_exercises_solutions.ipynb"):
+            cells = [c.source for c in nbformat.read(path, 4).cells]
+            for number, words in wanted[lang].items():
+                statement = next(c for c in cells if c.startswith(f"{prefix}{number} "))
+                for word in words:
+                    assert word in statement, (path.name, number, word)
