@@ -491,7 +491,7 @@ def test_each_wrong_choice_of_exercise_16_gets_a_hint_that_gives_nothing_away(la
     assert "4 of the 5 situations right" in result.message
     assert "Revisit notebooks 04-05." in result.message
     hint = result.message.split("Hint: ")[1]
-    assert f"In ({label})" in hint and not re.search(r"\((?!%s\))[a-e]\)" % label, hint)
+    assert f"In ({label})" in hint and not re.search(rf"\((?!{label}\))[a-e]\)", hint)
     if term in VANISH_16[label]:  # a missing term that vanishes: never named
         assert result.hint_name == f"{label}:missing", result.message
         assert checks.concepts.TERM_TEXT[term] not in hint, hint
@@ -609,19 +609,54 @@ CASES = [
     ("20 digits", 12, Decimal(repr(d_12)) + Decimal("0E-20"), "correct", None, ["1e-06"], ["16"]),
     ("float noise", 2, near_zero_trace(), "correct", None, ["below 1e-9"], ["is 0 at each"]),
     ("empty 16", 16, [[], [], [], [], []], "incorrect", "a:missing", ["In (a)"], ["(b)", "a_B"]),
-    ("a wrong term", 16, [["origin", "relative", "euler", "coriolis", "centripetal"]] * 5,
-     "incorrect", "a:centripetal", ["In (a)", "does not vanish"], ["(b)"]),
-    ("any case", 16, [[t.upper() + " " for t in VANISH_16[k]] for k in "abcde"], "correct",
-     None, [], []),
-    ("Coriolis", 16, [[t.capitalize() for t in VANISH_16[k]] for k in "abcde"], "correct",
-     None, [], []),
-    ("centrifugal", 16, [["centrifugal"], [], [], [], []], "malformed", None,
-     ["did you mean 'centripetal'"], []),
+    (
+        "a wrong term",
+        16,
+        [["origin", "relative", "euler", "coriolis", "centripetal"]] * 5,
+        "incorrect",
+        "a:centripetal",
+        ["In (a)", "does not vanish"],
+        ["(b)"],
+    ),
+    (
+        "any case",
+        16,
+        [[t.upper() + " " for t in VANISH_16[k]] for k in "abcde"],
+        "correct",
+        None,
+        [],
+        [],
+    ),
+    (
+        "Coriolis",
+        16,
+        [[t.capitalize() for t in VANISH_16[k]] for k in "abcde"],
+        "correct",
+        None,
+        [],
+        [],
+    ),
+    (
+        "centrifugal",
+        16,
+        [["centrifugal"], [], [], [], []],
+        "malformed",
+        None,
+        ["did you mean 'centripetal'"],
+        [],
+    ),
     ("a_B", 16, [["a_B"], [], [], [], []], "malformed", None, ["did you mean 'origin'"], []),
     ("transport", 16, [["transport"], [], [], [], []], "malformed", None, ["'origin'"], []),
     ("tangential", 16, [["tangential"], [], [], [], []], "malformed", None, ["'euler'"], []),
-    ("masked", 7, np.ma.array([1.0, 2, 3], mask=[0, 1, 0]), "malformed", None, ["masked"],
-     ["shape ()"]),
+    (
+        "masked",
+        7,
+        np.ma.array([1.0, 2, 3], mask=[0, 1, 0]),
+        "malformed",
+        None,
+        ["masked"],
+        ["shape ()"],
+    ),
     ("unmasked", 7, np.ma.array([-0.987, 1.63, 0]), "correct", None, [], []),
 ]
 
@@ -656,8 +691,14 @@ def test_the_readme_and_06_state_the_rule_the_code_applies():
     readme = " ".join((root / "README.md").read_text(encoding="utf-8").split())
     rule = readme[readme.index("The grading rule:") :]
     rule = rule[: rule.index("(the verdict says which).")]
-    for said in ("each component of a vector or matrix on its own", "rounded or cut off",
-                 "at least 3", "10⁻³ of the largest", "relative 10⁻⁶", "exact value"):
+    for said in (
+        "each component of a vector or matrix on its own",
+        "rounded or cut off",
+        "at least 3",
+        "10⁻³ of the largest",
+        "relative 10⁻⁶",
+        "exact value",
+    ):
         assert said in rule, said
     ja = readme[readme.index("数値の答えは") :]
     ja = ja[: ja.index("。")]
@@ -678,8 +719,9 @@ def test_no_hint_of_exercise_16_names_more_than_one_situation_or_a_missing_term(
     import itertools
 
     names = list(rotkin.TERM_NAMES)
-    for picks in itertools.islice(itertools.product([(), ("origin",), ("euler", "coriolis")],
-                                                    repeat=5), 0, None, 7):
+    for picks in itertools.islice(
+        itertools.product([(), ("origin",), ("euler", "coriolis")], repeat=5), 0, None, 7
+    ):
         answer = [list(p) for p in picks]
         result = checks.exercise_16(answer)
         if result.correct:
@@ -703,15 +745,27 @@ def test_the_statements_say_what_the_checks_assume():
 
     root = __import__("pathlib").Path(__file__).resolve().parents[1] / "notebooks"
     wanted = {
-        "en": {10: ["−z"], 11: ["sideslip", "−z"], 15: ["sideslip"], 12: ["g₀"],
-               16: ['"euler"', '"relative"', "any case"]},
-        "ja": {10: ["−z"], 11: ["横すべり", "−z"], 15: ["横すべり"], 12: ["g_0"],
-               16: ['"euler"', '"relative"', "大文字・小文字"]},
+        "en": {
+            10: ["−z"],
+            11: ["sideslip", "−z"],
+            15: ["sideslip"],
+            12: ["g₀"],
+            16: ['"euler"', '"relative"', "any case"],
+        },
+        "ja": {
+            10: ["−z"],
+            11: ["横すべり", "−z"],
+            15: ["横すべり"],
+            12: ["g_0"],
+            16: ['"euler"', '"relative"', "大文字・小文字"],
+        },
     }
     for lang, prefix in (("en", "## Exercise "), ("ja", "## 演習問題 ")):
         folder = root if lang == "en" else root / "ja"
-        for path in (folder / "06_exercises.ipynb",
-                     folder / "solutions" / "06_exercises_solutions.ipynb"):
+        for path in (
+            folder / "06_exercises.ipynb",
+            folder / "solutions" / "06_exercises_solutions.ipynb",
+        ):
             cells = [c.source for c in nbformat.read(path, 4).cells]
             for number, words in wanted[lang].items():
                 statement = next(c for c in cells if c.startswith(f"{prefix}{number} "))

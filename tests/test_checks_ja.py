@@ -233,7 +233,9 @@ def test_the_unanswered_verdict_keeps_each_sentence_on_one_line(number):
     "number, answer, status, hint_name",
     [pytest.param(*case[1:5], id=case[0]) for case in CASES],
 )
-def test_each_case_of_the_issue_gets_the_same_verdict_in_japanese(number, answer, status, hint_name):
+def test_each_case_of_the_issue_gets_the_same_verdict_in_japanese(
+    number, answer, status, hint_name
+):
     rotkin.use_language("ja")
     result = checks.check(number, answer)
     assert (result.status, result.hint_name) == (status, hint_name), result.message

@@ -34,8 +34,9 @@ How answers are compared:
 * **expressions**: symbols are matched by name (``phi``, ``omega_x``, the functions
   ``theta(t)`` and ``Omega(t)``), then the difference from the target is expanded; if that
   is not already 0, it is evaluated at 6 random rational points (a fixed seed), and the
-  verdict says so (and, for an answer that holds floats, that it is 0 only to 1e-9). An answer to exercise 2 that still holds C_x, C_y, C_z is first reduced
-  with C_x^2 + C_y^2 + C_z^2 = 1 (:func:`rotkin.reduce_trig`).
+  verdict says so (and, for an answer that holds floats, that it is 0 only to 1e-9). An
+  answer to exercise 2 that still holds C_x, C_y, C_z is first reduced with
+  C_x^2 + C_y^2 + C_z^2 = 1 (:func:`rotkin.reduce_trig`).
 * **term sets** (exercise 16): one collection of term names per situation (any case, spaces
   around allowed; "centrifugal", "a_B", "transport", "tangential" get a "did you mean"),
   compared as sets. The hint names one situation only, the first not yet right, and in it

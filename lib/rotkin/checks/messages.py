@@ -124,8 +124,9 @@ def _wrap_wide(line: str, width: int, indent: str) -> str:
 def wrap(line: str, width: int) -> str:
     """One verdict line wrapped at ``width`` columns: at word boundaries in English; in
     Japanese only after 、 or 。 or at a space next to Japanese text, never inside a word or a
-    formula (:func:`_chunks`); a hint's continuation lines sit under its first word. Decided by the line itself, not the language in use (a verdict printed after
-    the language changed keeps its own)."""
+    formula (:func:`_chunks`); a hint's continuation lines sit under its first word. Decided
+    by the line itself, not the language in use (a verdict printed after the language
+    changed keeps its own)."""
     labels = [HINT_LABELS[lang] for lang in LANGUAGES]
     label = next((h for h in labels if line.startswith(h)), "")
     indent = " " * columns(label)
@@ -439,8 +440,7 @@ entries(
         "nan": {"en": "it holds NaN or infinity", "ja": "NaN または無限大が含まれている"},
         "masked": {
             "en": "it is a masked array with masked (missing) entries; give every number",
-            "ja": "マスクされた（欠けた）成分をもつ masked array である。すべての数値を与える"
-            "こと",
+            "ja": "マスクされた（欠けた）成分をもつ masked array である。すべての数値を与えること",
         },
         "nan division": {
             "en": "it holds NaN or infinity (did a division by zero happen?)",

@@ -155,7 +155,9 @@ def _entry(value) -> tuple[float, Decimal | None]:
             number = _finite(float(value))
         except OverflowError:
             raise Malformed(say("too large")) from None
-        return number, _exact_decimal(Fraction(int(value)) if isinstance(value, numbers.Integral) else value)
+        return number, _exact_decimal(
+            Fraction(int(value)) if isinstance(value, numbers.Integral) else value
+        )
     elif isinstance(value, Decimal):
         if not value.is_finite():
             raise Malformed(say("nan"))
@@ -473,9 +475,7 @@ def _read_names(label: str, part) -> frozenset:
     for name in part:
         key = _term_name(name) if isinstance(name, str) else name
         if isinstance(key, str) and key in MEANT:
-            raise Malformed(
-                say("meant name", label=label, name=repr(name), meant=repr(MEANT[key]))
-            )
+            raise Malformed(say("meant name", label=label, name=repr(name), meant=repr(MEANT[key])))
         try:
             names.append(_inputs.choice("checks", "answer", key, TERM_NAMES))
         except _inputs.BadInput as err:
