@@ -43,3 +43,25 @@ register({
               "仰角）と回転角 φ を変えられる（JupyterLab でセルを実行すると動かせる）"},
 })
 # fmt: on
+
+# fmt: off
+register({
+    # notebook 01: the picture of Rodrigues' formula (drawn in the notebook itself): the part
+    # of r along ê stays, the part across ê turns by φ in the plane across ê
+    "rodrigues.cone_title": {"en": "r turned about ê by φ = {phi_deg:.0f}°: r sweeps a cone",
+                             "ja": "ê のまわりに φ = {phi_deg:.0f}° 回した r：r は円錐を描く"},
+    "rodrigues.plane_title": {"en": "the plane across ê, seen from ê's tip",
+                              "ja": "ê に垂直な平面（ê の先から見る）"},
+    "rodrigues.r": {"en": "r", "ja": "r"},
+    "rodrigues.turned": {"en": "R r (rotkin.rotation_matrix)",
+                         "ja": "R r（rotkin.rotation_matrix）"},
+    "rodrigues.parallel": {"en": "r∥ = (ê · r) ê: stays", "ja": "r∥ = (ê · r) ê：変わらない"},
+    "rodrigues.perpendicular": {"en": "r⊥ = r − r∥", "ja": "r⊥ = r − r∥"},
+    "rodrigues.quarter": {"en": "ê × r⊥: r⊥ turned 90°", "ja": "ê × r⊥：r⊥ を 90° 回したもの"},
+    "rodrigues.perpendicular_turned": {"en": "cos φ r⊥ + sin φ ê × r⊥",
+                                       "ja": "cos φ r⊥ + sin φ ê × r⊥"},
+    "rodrigues.circle": {"en": "circle of r's tip about ê", "ja": "r の先端が ê のまわりに描く円"},
+    "rodrigues.cos_part": {"en": "cos φ r⊥", "ja": "cos φ r⊥"},
+    "rodrigues.sin_part": {"en": "sin φ ê × r⊥", "ja": "sin φ ê × r⊥"},
+})
+# fmt: on
