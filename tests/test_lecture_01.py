@@ -151,3 +151,14 @@ def test_a_slip_in_one_entry_is_caught_by_both_routes(entry):
 def test_the_transposed_dcm_is_caught():
     # B.dcm(N) in place of N.dcm(B): the transpose, which is R(−φ), not R(φ)
     assert not np.allclose(note_R(E_EXAMPLE, 1.0).T, turn_seen_along(E_EXAMPLE, 1.0))
+
+
+def test_the_appendixs_properties_hold_in_numbers_at_random_axes():
+    # the appendix proves them exactly with reduce_trig; here a second route, in numbers
+    axes, angles = random_axes(10, seed=3)
+    for e, phi_1, phi_2 in zip(axes, angles, angles[::-1], strict=True):
+        R = note_R(e, phi_1)
+        assert np.allclose(R.T @ R, np.eye(3)) and np.isclose(np.linalg.det(R), 1)
+        assert np.allclose(np.cross(R[:, 0], R[:, 1]), R[:, 2]) and np.allclose(R @ e, e)
+        assert np.allclose(note_R(e, phi_1) @ note_R(e, phi_2), turn_seen_along(e, phi_1 + phi_2))
+        assert np.allclose(note_R(e, -phi_1), R.T)
