@@ -394,9 +394,14 @@ def test_animations_play_in_the_notebook_view(session, name):
         page.close()
 
 
+def note_words(note: str) -> list[str]:
+    """The words of a speaker note as either view shows them, markup aside."""
+    return [w for w in note.replace("**", "").replace("`", "").split() if w != ">"]
+
+
 def test_speaker_view_shows_the_notes(session):
     """The presenter presses S: reveal.js's speaker view opens in a second window with the
-    current slide's speaker note (a RISE notes cell) and the clock."""
+    current slide's whole speaker note (a RISE notes cell) and the clock."""
     nb = stored(START)
     first_note = next(
         c.source for c in nb.cells if c.metadata.get("slideshow", {}).get("slide_type") == "notes"
@@ -405,17 +410,47 @@ def test_speaker_view_shows_the_notes(session):
     try:
         page.set_viewport_size(SCREEN)
         open_slideshow(page, f"{session.lab.url}/rise/{START}?token={session.lab.token}")
+        # RISE moves each notes cell into its slide's <aside class="notes"> as it builds the
+        # deck; the speaker view copies that aside when it opens, so it must be there first
+        # (on a loaded machine it comes a few seconds after the first slide)
+        page.wait_for_function(
+            "() => [...document.querySelectorAll('aside.notes')].some(a => a.innerText.trim())",
+            timeout=60_000,
+        )
         with session.context.expect_page(timeout=30_000) as opened:
             page.keyboard.press("s")
         speaker = opened.value
-        words = first_note.replace("**", "").split()[:8]
+        words = note_words(first_note)
         speaker.wait_for_function(
             "(words) => words.every(w => document.body.innerText.includes(w))",
             arg=words,
-            timeout=30_000,
+            timeout=60_000,
         )
         assert "TIME" in speaker.evaluate("() => document.body.innerText").upper()
         speaker.close()
+    finally:
+        page.close()
+
+
+def test_notebook_view_sets_the_speaker_notes_apart(session):
+    """In the notebook view each speaker note is a quoted paragraph (bar and indent), so a
+    student reading alone sees at once what is addressed to the instructor."""
+    nb = stored(START)
+    notes = [
+        c.source for c in nb.cells if c.metadata.get("slideshow", {}).get("slide_type") == "notes"
+    ]
+    page = session.new_page("notes in the notebook view")
+    try:
+        open_notebook(page, session.lab, START)
+        first = " ".join(note_words(notes[0])[:6])
+        quoted = page.locator(".jp-MarkdownOutput blockquote", has_text=first.split(" · ")[0])
+        quoted.first.wait_for(timeout=60_000)
+        style = quoted.first.evaluate(
+            "(q) => { const s = getComputedStyle(q); return [s.borderLeftWidth, s.paddingLeft]; }"
+        )
+        assert float(style[0].rstrip("px")) > 0, f"the note has no bar: {style}"
+        lectures = page.locator(".jp-MarkdownOutput:not(:has(blockquote))", has_text="Instructor ·")
+        assert lectures.count() == 0, "a note outside a quote"
     finally:
         page.close()
 
