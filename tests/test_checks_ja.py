@@ -94,16 +94,16 @@ def test_each_exercise_gives_its_verdicts_in_japanese_then_english_again(number)
     mistakes = one_mistake_each()
     rotkin.use_language("ja")
     result = checks.check(number, right)
-    assert result.correct and result.message.startswith(f"演習問題 {number}: 正解 ✓"), result
+    assert result.correct and result.message.startswith(f"演習問題 {number}：正解 ✓"), result
     blank = checks.check(number, None)
-    assert blank.message.startswith(f"演習問題 {number}: まだ答えが入力されていない。")
+    assert blank.message.startswith(f"演習問題 {number}：まだ答えが入力されていない。")
     if number in mistakes:
         answer, hint_name = mistakes[number]
         result = checks.check(number, answer)
         assert result.hint_name == hint_name, result.message
         first, hint = result.message.split("\n", 1)
         verdict = "式は正しい" if hint_name == "not_reduced" else "まだ正解ではない ✗"
-        assert first.startswith(f"演習問題 {number}: {verdict}"), first
+        assert first.startswith(f"演習問題 {number}：{verdict}"), first
         assert hint.startswith("ヒント：") and "ノートブック 0" in hint, hint
         assert not re.search(r"\b(the|is|your|Revisit|notebook)\b", result.message), result
     rotkin.use_language("en")
@@ -136,7 +136,7 @@ def test_the_fault_of_the_check_is_said_in_japanese_too(monkeypatch):
     result = checks.exercise_7([1.0, 2.0, 3.0])
     assert result.status == "error"
     assert result.message.startswith(
-        "演習問題 7: 確認の処理そのものが失敗した（ZeroDivisionError）"
+        "演習問題 7：確認の処理そのものが失敗した（ZeroDivisionError）"
     )
     assert "入力した答えの誤りではない" in result.message
 
@@ -146,7 +146,7 @@ def test_every_unreadable_answer_is_told_why_in_japanese(number, answer):
     rotkin.use_language("ja")
     result = checks.check(number, answer)
     assert result.status == "malformed"
-    assert result.message.startswith(f"演習問題 {number}: この答えはまだ確認できない。")
+    assert result.message.startswith(f"演習問題 {number}：この答えはまだ確認できない。")
     assert "この問題で求める答え：" in result.message
     # every refusal met here has its own Japanese words (none left to the catch-all)
     assert "答えを読み取れない" not in result.message, result.message
@@ -186,9 +186,9 @@ def test_an_exercise_is_built_once_per_language():
 def test_the_statuses_read_naturally():
     rotkin.use_language("ja")
     assert (
-        str(checks.exercise_12(0.01798)) == "演習問題 12: 正解 ✓（入力した有効数字 4 桁まで一致）。"
+        str(checks.exercise_12(0.01798)) == "演習問題 12：正解 ✓（入力した有効数字 4 桁まで一致）。"
     )
-    assert str(checks.exercise_12(0.0180)) == "演習問題 12: 正解 ✓（有効数字 3 桁で一致）。"
+    assert str(checks.exercise_12(0.0180)) == "演習問題 12：正解 ✓（有効数字 3 桁で一致）。"
     assert "相対誤差 1e-06 以内で一致" in checks.exercise_12(float(RIGHT[12]["float"])).message
     assert (
         "無作為に選んだ 6 点で確認"

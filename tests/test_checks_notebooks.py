@@ -74,7 +74,7 @@ def test_the_japanese_twins_give_japanese_verdicts(path, start):
     outputs = check_outputs(path)
     assert sorted(outputs) == list(checks.EXERCISES)
     for number, text in outputs.items():
-        assert text.startswith(f"演習問題 {number}: {start}"), text
+        assert text.startswith(f"演習問題 {number}：{start}"), text
 
 
 def test_no_stored_verdict_anywhere_says_the_check_failed_to_read():

@@ -44,7 +44,7 @@ How answers are compared:
 
 Every verdict, hint and reason is an entry of :mod:`rotkin.text`'s catalog (:mod:`.messages`
 and each exercise module register theirs): after ``rotkin.use_language("ja")`` they come out
-in Japanese, in the note's terms ("演習問題 12: 正解 ✓（入力した有効数字 4 桁まで一致）。"),
+in Japanese, in the note's terms ("演習問題 12：正解 ✓（入力した有効数字 4 桁まで一致）。"),
 from the same judgement.
 
 Strings are never evaluated. The layout: :mod:`.reading` reads answers, :mod:`.engine`

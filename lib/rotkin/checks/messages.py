@@ -194,29 +194,29 @@ entries(
         "notebook": {"en": "notebook {number}", "ja": "ノートブック {number}"},
         "notebooks": {"en": "notebooks {first}-{last}", "ja": "ノートブック {first}・{last}"},
         "notebook word": {"en": "notebook", "ja": "ノートブック"},
-        "line": {"en": "Exercise {n}: {verdict}.", "ja": "演習問題 {n}: {verdict}。"},
+        "line": {"en": "Exercise {n}: {verdict}.", "ja": "演習問題 {n}：{verdict}。"},
         "line with hint": {
             "en": "Exercise {n}: {verdict}.\nHint: {hint}",
-            "ja": "演習問題 {n}: {verdict}。\nヒント：{hint}",
+            "ja": "演習問題 {n}：{verdict}。\nヒント：{hint}",
         },
         "revisit": {"en": "{hint} Revisit {where}.", "ja": "{hint}{where} を見直すこと。"},
         "unanswered": {
             "en": "Exercise {n}: not answered yet.\nReplace None in answer_{n} with your "
             "answer, run that cell, then run this one.",
-            "ja": "演習問題 {n}: まだ答えが入力されていない。\nanswer_{n} の None を自分の答えに"
+            "ja": "演習問題 {n}：まだ答えが入力されていない。\nanswer_{n} の None を自分の答えに"
             "書き換えてそのセルを実行し、次にこのセルを実行すること。",
         },
         "malformed": {
             "en": "Exercise {n}: cannot check this answer yet: {why}.\nThis exercise asks for "
             "{wanted}.",
-            "ja": "演習問題 {n}: この答えはまだ確認できない。{why}。"
+            "ja": "演習問題 {n}：この答えはまだ確認できない。{why}。"
             "\nこの問題で求める答え：{wanted}。",
         },
         "error": {
             "en": "Exercise {n}: the check itself failed ({error}). This is a fault of the "
             "check, not of your answer.\nPlease report it, with the answer you gave; "
             "meanwhile compare with the solutions notebook.",
-            "ja": "演習問題 {n}: 確認の処理そのものが失敗した（{error}）。"
+            "ja": "演習問題 {n}：確認の処理そのものが失敗した（{error}）。"
             "これは確認プログラムの不具合であり、入力した答えの誤りではない。"
             "\nその答えを添えて報告してほしい。それまでは解答のノートブックと見比べること。",
         },
