@@ -152,3 +152,31 @@ TERM_LABELS = CatalogLabels({name: f"term.{name}" for name in _TERM_TEXTS})
 
 #: the same for the magnitude chart's ticks (the two longest Japanese names on two lines)
 TICK_LABELS = CatalogLabels({name: f"tick.{name}" for name in _TERM_TEXTS})
+
+# fmt: off
+register({
+    # notebook 04 (moving frames): the bead sliding out on a turning spoke, and a point P at
+    # rest in the fixed frame seen from turning axes (their term charts are TermArrows/TermBars)
+    "moving.fixed x": {"en": "x (m), fixed frame", "ja": "x (m)（静止座標系）"},
+    "moving.fixed y": {"en": "y (m), fixed frame", "ja": "y (m)（静止座標系）"},
+    "moving.bead path": {"en": "the bead's path, t = 0 … 2.5 s",
+                         "ja": "ビーズの軌道（t = 0 … 2.5 s）"},
+    "moving.bead": {"en": "the bead at t = {t:g} s", "ja": "t = {t:g} s のビーズ"},
+    "moving.bead title": {
+        "en": "The bead's five terms at t = {t:g} s, tip to tail\n(1 m/s² drawn as {scale:g} m)",
+        "ja": "t = {t:g} s におけるビーズの加速度の五つの項（順につなぐ）\n"
+              "（1 m/s² を {scale:g} m で描く）"},
+    "moving.rest turning": {"en": "Seen from the turning axes: P goes round",
+                            "ja": "回転座標から見ると P は回って見える"},
+    "moving.rest path": {"en": "P's path seen from the turning axes",
+                         "ja": "回転座標から見た P の軌道"},
+    "moving.fixed axis": {"en": "the fixed x axis", "ja": "静止座標系の x 軸"},
+    "moving.turning x": {"en": "x on the turning axes (m)", "ja": "回転座標の x (m)"},
+    "moving.turning y": {"en": "y on the turning axes (m)", "ja": "回転座標の y (m)"},
+    "moving.rest bars": {
+        "en": "P's five terms at t = {t:g} s, on the turning axes:\neach component adds up to zero",
+        "ja": "t = {t:g} s における P の五つの項（回転座標上の成分）：\nどの成分も和はゼロ"},
+    "moving.component": {"en": "component on the turning axes (m/s²)",
+                         "ja": "回転座標上の成分 (m/s²)"},
+})
+# fmt: on
