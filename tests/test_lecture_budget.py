@@ -88,6 +88,21 @@ def test_the_counts_are_what_they_say():
     }
 
 
+def test_the_readme_lists_every_notebook_in_each_language():
+    """The README's two notebook tables (English, and はじめに's) name every notebook of their
+    edition, each lecture's appendix included."""
+    readme = (NOTEBOOKS.parent / "README.md").read_text(encoding="utf-8")
+    english = readme.split("## The notebooks", 1)[1].split("\n\n", 2)[1]
+    japanese = readme.split("## はじめに", 1)[1].split("| ノートブック |", 1)[1].split("\n\n", 1)[0]
+    for table, edition in ((english, False), (japanese, True)):
+        listed = set(re.findall(r"^\| `([^`]+\.ipynb)` \|", table, re.M))
+        paths = [p.relative_to(NOTEBOOKS).as_posix() for p in NOTEBOOKS.rglob("*.ipynb")]
+        wanted = {p for p in paths if p.startswith("ja/") == edition}
+        assert listed == wanted, (
+            f"missing {sorted(wanted - listed)}, extra {sorted(listed - wanted)}"
+        )
+
+
 if __name__ == "__main__":
     paths = [Path(p).resolve() for p in sys.argv[1:]] or LECTURES
     print(f"{'notebook':44} " + " ".join(f"{k:>10}" for k in [*LIMITS, "figures"]))
