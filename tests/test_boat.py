@@ -212,3 +212,37 @@ def test_moment_at_zero_is_the_scene(scene):
 def test_moment_refuses_what_is_not_a_scene():
     with pytest.raises(TypeError, match="^moment: scene must be a BoatScene"):
         boat.moment(NOTE, 1.0)
+
+
+# ------------------------------------------------- a simple path over the ground (05)
+
+
+@pytest.mark.parametrize("t", [-5.0, -1.5, 0.0, 2.0, 5.0])
+def test_held_ground_is_a_parabola_over_the_ground(scene, t):
+    """held="ground": the ground's a stays that of t = 0; what the radar sees at t is the
+    helicopter's motion seen from the boat's turned axes (differences of its r_rel(t))."""
+    m = boat.moment(scene, t, held="ground")
+    np.testing.assert_allclose(m["a_A"], scene.acceleration, atol=1e-12)
+    np.testing.assert_allclose(m["v_A"], scene.velocity + scene.acceleration * t, atol=1e-12)
+    path = boat.helicopter_path(t, scene.speed, scene.turn_rate, scene.r_AB, scene.v_rel,
+                                scene.a_rel, held="ground")  # fmt: skip
+    np.testing.assert_allclose(m["r_A"], path, atol=1e-9)
+    h = 1e-3
+
+    def seen(tt):
+        return boat.moment(scene, tt, held="ground")["radar"].r_AB
+
+    np.testing.assert_allclose((seen(t + h) - seen(t - h)) / (2 * h), m["radar"].v_rel, atol=1e-5)
+    a_rel = (seen(t + h) - 2 * seen(t) + seen(t - h)) / h**2
+    np.testing.assert_allclose(a_rel, m["radar"].a_rel, atol=1e-3)
+    np.testing.assert_allclose(m["R"] @ m["radar"].r_AB, m["r_A"] - m["r_B"], atol=1e-9)
+
+
+def test_held_ground_moves_the_radar_s_a_rel_and_refuses_other_words(scene):
+    a_rel = [boat.moment(scene, t, held="ground")["radar"].a_rel for t in (-5.0, 0.0, 5.0)]
+    np.testing.assert_allclose(a_rel[1], scene.a_rel, atol=1e-12)
+    assert np.linalg.norm(a_rel[0] - a_rel[1]) > 1 and np.linalg.norm(a_rel[2] - a_rel[1]) > 1
+    with pytest.raises(ValueError, match="^moment: held must be one of 'radar', 'ground'"):
+        boat.moment(scene, 1.0, held="boat")
+    with pytest.raises(ValueError, match="^helicopter_path: held must be one of"):
+        boat.helicopter_path(0.0, 15, 0.1, [1, 0, 0], [0, 0, 0], [0, 0, 0], held=None)

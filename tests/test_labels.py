@@ -18,7 +18,7 @@ from rotkin import explorer, figures, labels, termcharts, topview
 TERMS_JA = [
     "原点の加速度\n$a_B$",
     "相対加速度\n$a_{rel}$",
-    "オイラーの加速度\n$\\alpha \\times r_{A/B}$",
+    "接線加速度（オイラーの加速度とも）\n$\\alpha \\times r_{A/B}$",
     "コリオリの加速度\n$2\\omega \\times v_{rel}$",
     "求心加速度\n$\\omega \\times (\\omega \\times r_{A/B})$",
     "和 $a$",
@@ -80,8 +80,8 @@ def test_term_charts_in_japanese(japanese, scene):
     assert ax_bars.get_ylabel() == "成分 (m/s²)"
     termcharts.TermMagnitudes(ax_sizes, scene)
     ticks = [t.get_text() for t in ax_sizes.get_yticklabels()]
-    assert ticks[2:4] == [  # beside the explorer's radar view, the long names on two lines
-        "オイラーの\n加速度\n$\\alpha \\times r_{A/B}$",
+    assert ticks[2:4] == [  # beside the explorer's radar view: a short name, a long one broken
+        "接線加速度\n$\\alpha \\times r_{A/B}$",
         "コリオリの\n加速度\n$2\\omega \\times v_{rel}$",
     ]
     assert ticks[:2] + ticks[4:] == TERMS_JA[:2] + TERMS_JA[4:]
@@ -127,9 +127,9 @@ def test_top_view_and_sketch_in_japanese(japanese, scene):
         "x: 前方",
         "y: 左舷方向（左）",
         "z: 上（紙面の手前向き）",
-        "左へ旋回:\nω は +z 方向",
+        "左へ旋回：\nω は +z 方向",
         "旋回の中心（+y 方向）",
-        "レーダ: ヘリコプター\n（r_A/B の方向）",
+        "レーダ：ヘリコプター\n（r_A/B の方向）",
     ]
     every_glyph_drawn(fig)
     rotkin.use_language("en")
@@ -143,7 +143,7 @@ def test_the_explorer_in_japanese(japanese):
         ex = explorer.Explorer()
     try:
         assert [s.description for s in ex.sliders.values()] == [
-            "旋回率 ω (°/s)",
+            "角速度 ω (°/s)",
             "船の速さ v_B (m/s)",
             "レーダの v_rel の倍率",
             "時刻 t (s)",

@@ -158,3 +158,26 @@ def test_two_views_speak_the_language_in_use(scene):
     fig, views = two_views(scene)
     assert views.handles()[0].get_label() == "boat B"
     assert views.ax_radar.get_ylabel() == "y (m): to port"
+
+
+def test_two_views_with_the_ground_s_a_held(scene):
+    """held="ground" (notebook 05): the ground's a arrow stays, the radar's a_rel turns."""
+    fig, views = two_views(scene, held="ground", window=5.0, fontsize=12)
+    arrows = []
+    for t in (-4.0, 4.0):
+        views.update(time=t)
+        m = topview.moment(scene, t, held="ground")
+        start, end = views.a_arrow.ends
+        np.testing.assert_allclose(np.subtract(end, start), views.a_scale * scene.acceleration[:2])
+        start, end = views.a_rel_arrow.ends
+        arrows.append(np.subtract(end, start))
+        np.testing.assert_allclose(arrows[-1], views.a_scale * m["radar"].a_rel[:2])
+        assert views.rel_now.get_xydata()[0] == pytest.approx(m["radar"].r_AB[:2])
+    assert not np.allclose(*arrows) and views.ground_text.get_fontsize() == 12
+    for ax, line in ((views.ax_ground, views.heli_path), (views.ax_radar, views.rel_path)):
+        (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+        xy = line.get_xydata()
+        assert x0 < xy[:, 0].min() and xy[:, 0].max() < x1
+        assert y0 < xy[:, 1].min() and xy[:, 1].max() < y1
+    with pytest.raises(ValueError, match="held"):
+        two_views(scene, held="sea")

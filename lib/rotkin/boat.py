@@ -13,6 +13,12 @@ rad/s (positive turns left, about +z).
   (v_B, a_B, omega, the absolute v and a, the five terms, through :mod:`rotkin.motion`);
 * :func:`boat_motion` and :func:`helicopter_path`: the absolute motion, sampled in time;
 * :func:`moment`: both bodies at any time t, on the boat's axes and on the ground's.
+
+Either flight carries the radar's data of t = 0 on in time (``held``): "radar" holds a_rel
+on the boat's turning axes, which is a model for a few seconds only (it makes the ground's
+acceleration grow: 20.6 m/s^2 at t = 10 s for the note's data); "ground" lets the
+helicopter fly a simple path over the ground, its absolute acceleration held, and then the
+radar's a_rel changes with time.
 """
 
 from __future__ import annotations
@@ -21,11 +27,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._inputs import instance_of, numeric_array, one_vector, real_number
+from ._inputs import choice, instance_of, numeric_array, one_vector, real_number
 from .motion import absolute_acceleration, absolute_velocity, acceleration_terms
 from .rotation import rotation_matrix
 
-__all__ = ["BoatScene", "boat_scene", "boat_motion", "helicopter_path", "moment"]
+__all__ = ["BoatScene", "boat_scene", "boat_motion", "helicopter_path", "moment", "HELD"]
+
+#: what the helicopter holds after t = 0 (see :func:`helicopter_path`):
+#: "radar", its acceleration seen on the boat's axes, a_rel; "ground", its acceleration over
+#: the ground, a (a parabola over the ground, so that the radar's a_rel changes)
+HELD = ("radar", "ground")
 
 
 @dataclass(frozen=True)
@@ -177,13 +188,17 @@ def boat_motion(t, speed, turn_rate):
     return np.stack([x, y, np.zeros_like(x)], axis=-1), theta
 
 
-def helicopter_path(t, speed, turn_rate, r_AB, v_rel, a_rel):
+def helicopter_path(t, speed, turn_rate, r_AB, v_rel, a_rel, *, held="radar"):
     """The helicopter's absolute position r_A(t) (m) on the fixed axes.
 
     r_A(t) = r_B(t) + R_z(theta(t)) r_rel(t), where the boat moves as in
     :func:`boat_motion` and the radar sees the helicopter at
     r_rel(t) = r_AB + v_rel t + a_rel t^2 / 2 on the boat's axes (the data of t = 0 carried
-    on with constant a_rel: a model for a window of a few seconds around t = 0).
+    on with constant a_rel: a model for a window of a few seconds around t = 0). With
+    ``held="ground"`` the helicopter instead keeps the absolute acceleration a of t = 0 on
+    the fixed axes, r_A(t) = r_AB + v t + a t^2 / 2 with v and a the formula sheet's at
+    t = 0 (exact a_B = speed * turn_rate): a simple path over the ground, along which the
+    radar's a_rel changes.
 
     Parameters
     ----------
@@ -193,6 +208,9 @@ def helicopter_path(t, speed, turn_rate, r_AB, v_rel, a_rel):
         The boat's speed (m/s) and turn rate (rad/s, positive = left).
     r_AB, v_rel, a_rel : array_like of shape (3,)
         The radar's data at t = 0 on the boat's axes (m, m/s, m/s^2).
+    held : {"radar", "ground"}, default "radar"
+        What stays constant after t = 0: the radar's a_rel (on the boat's axes) or the
+        helicopter's acceleration over the ground.
 
     Returns
     -------
@@ -211,6 +229,8 @@ def helicopter_path(t, speed, turn_rate, r_AB, v_rel, a_rel):
     >>> import numpy as np
     >>> helicopter_path(0.0, 15, 0.1, [420, -212, 236.2], [0, 0, 0], [0, 0, 0]).tolist()
     [420.0, -212.0, 236.2]
+    >>> helicopter_path(2.0, 15, 0.1, [0, 0, 0], [0, 0, 0], [0, 0, 0], held="ground").tolist()
+    [30.0, 3.0, 0.0]
     """
     func = "helicopter_path"
     t = numeric_array(func, "t", t, ())
@@ -220,14 +240,18 @@ def helicopter_path(t, speed, turn_rate, r_AB, v_rel, a_rel):
     r0 = one_vector(func, "r_AB", r_AB)
     v0 = one_vector(func, "v_rel", v_rel)
     a0 = one_vector(func, "a_rel", a_rel)
-    r_B, theta = boat_motion(t, speed, turn_rate)
+    held = choice(func, "held", held, HELD)
     tt = t[..., None]
+    if held == "ground":
+        s = boat_scene(speed, turn_rate, r0, v0, a0)
+        return r0 + s.velocity * tt + 0.5 * s.acceleration * tt**2
+    r_B, theta = boat_motion(t, speed, turn_rate)
     r_rel = r0 + v0 * tt + 0.5 * a0 * tt**2
     R = rotation_matrix([0.0, 0.0, 1.0], theta)
     return r_B + np.einsum("...ij,...j->...i", R, r_rel)
 
 
-def moment(scene, time):
+def moment(scene, time, *, held="radar"):
     """The boat and the helicopter at time ``time`` (s), on the boat's axes and on the ground's.
 
     The motion is that of :func:`rotkin.boat.helicopter_path`: a steady turn, and the radar's
@@ -237,12 +261,20 @@ def moment(scene, time):
     of time t (``radar``, a :class:`rotkin.boat.BoatScene`, on the boat's axes then) gives
     the absolute v and a, which R_z(theta) turns into the ground's components.
 
+    With ``held="ground"`` the helicopter flies the simple path over the ground of
+    :func:`helicopter_path` (its absolute v and a of t = 0 carried on, a held), and the
+    radar's data of time t are what the boat's turned axes then see:
+    r_rel = R^T (r_A - r_B), v_rel = R^T (v_A - v_B) - omega x r_rel and
+    a_rel = R^T a_A - a_B - 2 omega x v_rel - omega x (omega x r_rel).
+
     Parameters
     ----------
     scene : BoatScene
         The instant t = 0 (its a_B is kept, on the boat's axes).
     time : float
         The time (s).
+    held : {"radar", "ground"}, default "radar"
+        What stays constant after t = 0, as in :func:`helicopter_path`.
 
     Returns
     -------
@@ -257,15 +289,29 @@ def moment(scene, time):
     >>> m = moment(s, 0.0)
     >>> m["v_A"].round(6).tolist()  # the boat's point 100 m ahead: v_B + omega x r
     [15.0, 10.0, 0.0]
+    >>> flying = boat_scene(15, 0.1, [100, 0, 0], [0, 0, 0], [1, 0, 0])
+    >>> moment(flying, 3.0, held="ground")["a_A"].round(12).tolist()  # a is held over the ground
+    [0.0, 1.5, 0.0]
     """
     func = "moment"
     instance_of(func, "scene", scene, BoatScene, "a BoatScene (from boat_scene)")
     t = float(numeric_array(func, "time", time, ()))
+    held = choice(func, "held", held, HELD)
     s = scene
     r_B, theta = boat_motion(t, s.speed, s.turn_rate)
-    r_rel = s.r_AB + s.v_rel * t + 0.5 * s.a_rel * t**2
-    radar = boat_scene(s.speed, s.turn_rate, r_rel, s.v_rel + s.a_rel * t, s.a_rel, a_B=s.a_B)
     R = rotation_matrix([0.0, 0.0, 1.0], float(theta))
+    if held == "ground":
+        a_A = s.acceleration
+        v_A = s.velocity + a_A * t
+        r_rel = R.T @ (s.r_AB + s.velocity * t + 0.5 * a_A * t**2 - r_B)
+        v_B = np.array([s.speed, 0.0, 0.0])
+        w = s.omega
+        v_rel = R.T @ v_A - v_B - np.cross(w, r_rel)
+        a_rel = R.T @ a_A - s.a_B - 2 * np.cross(w, v_rel) - np.cross(w, np.cross(w, r_rel))
+    else:
+        r_rel = s.r_AB + s.v_rel * t + 0.5 * s.a_rel * t**2
+        v_rel, a_rel = s.v_rel + s.a_rel * t, s.a_rel
+    radar = boat_scene(s.speed, s.turn_rate, r_rel, v_rel, a_rel, a_B=s.a_B)
     return {
         "theta": float(theta),
         "R": R,

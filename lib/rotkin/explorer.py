@@ -218,7 +218,8 @@ class Explorer(_SliderFigure):
     9 points = 13.75 pixels and stays readable when projected) shows, at time t, the ground's
     view and the radar's side by side (:class:`rotkin.topview.TwoViews`) and the five terms'
     magnitudes then (:class:`rotkin.termcharts.TermMagnitudes`), for the note's radar data at
-    t = 0 carried on (a_rel held) with the exact a_B = v_B omega.
+    t = 0 carried on (a_rel held, or with ``held="ground"`` the ground's a held) with the
+    exact a_B = v_B omega.
 
     Parameters
     ----------
@@ -235,6 +236,10 @@ class Explorer(_SliderFigure):
         RISE slideshow), e.g. the same two views as t runs; without it, a PNG of the frame.
     dpi : float, default 110
         The figure's resolution, 20 to 300.
+    held : {"radar", "ground"}, default "radar"
+        What the helicopter holds as t moves (:func:`rotkin.boat.moment`): the radar's
+        a_rel, or its acceleration over the ground, along a simple path (then the radar's
+        a_rel changes with t).
 
     Attributes
     ----------
@@ -279,6 +284,7 @@ class Explorer(_SliderFigure):
         time=0.0,
         animation=None,
         dpi=110,
+        held="radar",
     ):
         values = {
             "turn_rate_deg": turn_rate_deg,
@@ -305,6 +311,7 @@ class Explorer(_SliderFigure):
             v_scale=2.0,
             ground_lim=((-450, 1250), (-850, 550)),
             radar_lim=((-350, 1150), (-400, 1000)),
+            held=held,
         )
         self.now = self.view.now
         ax_ground.set_title(say("explorer.ground"), fontsize=11)

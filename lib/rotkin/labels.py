@@ -9,7 +9,7 @@ live together (not beside their code) so that a translator reads them in one pla
 drawing modules stay under 600 lines.
 
 The Japanese follows the note's terms: 静止座標系, 回転させた座標軸, 相対加速度,
-オイラーの加速度 (the α × r term), コリオリの加速度, 求心加速度, 左舷, レーダ, 船.
+接線加速度 (the α × r term; also オイラーの加速度), コリオリの加速度, 求心加速度, 左舷, レーダ, 船.
 Keys are prefixed by what draws them (``frame.``, ``term.``, ``chart.``, ``sketch.``,
 ``topview.``, ``explorer.``), so they cannot collide with other modules' entries. The texts
 are :meth:`str.format` templates: a literal brace (mathtext's ``v_{rel}``) is written
@@ -71,10 +71,10 @@ register({
     "sketch.x": {"en": "x: forward", "ja": "x: 前方"},
     "sketch.y": {"en": "y: to port (left)", "ja": "y: 左舷方向（左）"},
     "sketch.z": {"en": "z: up, out of the page", "ja": "z: 上（紙面の手前向き）"},
-    "sketch.turn": {"en": "turning left:\nω along +z", "ja": "左へ旋回:\nω は +z 方向"},
+    "sketch.turn": {"en": "turning left:\nω along +z", "ja": "左へ旋回：\nω は +z 方向"},
     "sketch.centre": {"en": "centre of the turn (+y)", "ja": "旋回の中心（+y 方向）"},
     "sketch.radar": {"en": "radar: helicopter\n(direction of r_A/B)",
-                     "ja": "レーダ: ヘリコプター\n（r_A/B の方向）"},
+                     "ja": "レーダ：ヘリコプター\n（r_A/B の方向）"},
     # the boat's top view (rotkin.topview.TopView); {a} is "× 25 s²"
     "topview.x": {"en": "x (m): the boat's heading at t = 0",
                   "ja": "x (m): t = 0 での船の進行方向"},
@@ -88,7 +88,7 @@ register({
     "topview.terms": {"en": "helicopter's 5 terms tip to tail {a},\ndashed: their sum $a$",
                       "ja": "ヘリコプターの五つの項（順につなぐ）{a}、\n破線：その和 $a$"},
     # the boat explorer (rotkin.explorer.Explorer): sliders, titles, read-out, still text
-    "explorer.turn_rate_deg": {"en": "turn rate ω (°/s)", "ja": "旋回率 ω (°/s)"},
+    "explorer.turn_rate_deg": {"en": "turn rate ω (°/s)", "ja": "角速度 ω (°/s)"},
     "explorer.speed": {"en": "boat speed v_B (m/s)", "ja": "船の速さ v_B (m/s)"},
     "explorer.v_rel_scale": {"en": "v_rel × (radar's)", "ja": "レーダの v_rel の倍率"},
     "explorer.time": {"en": "time t (s)", "ja": "時刻 t (s)"},
@@ -113,7 +113,7 @@ register({
               " turn rate ω, the boat speed v_B, a factor on the radar's v_rel and the time t"
               " (run the cell in JupyterLab to move them)",
         "ja": "探索ツール：地上から見た船とヘリコプター、レーダから見たヘリコプターを並べ、"
-              "加速度の五つの項の大きさを示す。スライダで旋回率 ω、船の速さ v_B、"
+              "加速度の五つの項の大きさを示す。スライダで角速度 ω、船の速さ v_B、"
               "レーダの相対速度 v_rel に掛ける倍率、時刻 t を変えられる"
               "（JupyterLab でセルを実行すると動かせる）。"},
 })
@@ -125,7 +125,7 @@ _TERM_TEXTS = {
     "origin": {"en": r"$a_B$", "ja": "原点の加速度\n" r"$a_B$"},
     "relative": {"en": r"$a_{{rel}}$", "ja": "相対加速度\n" r"$a_{{rel}}$"},
     "euler": {"en": r"$\alpha \times r_{{A/B}}$",
-              "ja": "オイラーの加速度\n" r"$\alpha \times r_{{A/B}}$"},
+              "ja": "接線加速度（オイラーの加速度とも）\n" r"$\alpha \times r_{{A/B}}$"},
     "coriolis": {"en": r"$2\omega \times v_{{rel}}$",
                  "ja": "コリオリの加速度\n" r"$2\omega \times v_{{rel}}$"},
     "centripetal": {"en": r"$\omega \times (\omega \times r_{{A/B}})$",
@@ -135,16 +135,17 @@ _TERM_TEXTS = {
 # fmt: on
 register({f"term.{name}": texts for name, texts in _TERM_TEXTS.items()})
 # The magnitude chart's tick labels sit in a narrow gap beside the explorer's radar view:
-# there the two longest Japanese names break after their "の" (オイラーの / 加速度).
-_LONG = ("euler", "coriolis")
-register(
-    {
-        f"tick.{name}": {**texts, "ja": texts["ja"].replace("の", "の\n", 1)}
-        if name in _LONG
-        else texts
-        for name, texts in _TERM_TEXTS.items()
-    }
-)
+# there the Coriolis term's Japanese name breaks after its "の" (コリオリの / 加速度), and
+# the α × r term goes by its short name, 接線加速度.
+_TICKS = {
+    **_TERM_TEXTS,
+    "euler": {**_TERM_TEXTS["euler"], "ja": "接線加速度\n" r"$\alpha \times r_{{A/B}}$"},
+    "coriolis": {
+        **_TERM_TEXTS["coriolis"],
+        "ja": _TERM_TEXTS["coriolis"]["ja"].replace("の", "の\n", 1),
+    },
+}
+register({f"tick.{name}": texts for name, texts in _TICKS.items()})
 
 #: the five terms and their sum as the note writes them (matplotlib mathtext), in the
 #: language in use when read; in Japanese with their names on a line above (相対加速度 ...)

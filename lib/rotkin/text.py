@@ -110,7 +110,7 @@ def register(entries: Mapping[str, Mapping[str, str]]) -> None:
 
     A key may be registered again only with the same texts (modules can be reloaded).
 
-    >>> register({"example": {"en": "turn rate {rate} deg/s", "ja": "旋回率 {rate} °/s"}})
+    >>> register({"example": {"en": "turn rate {rate} deg/s", "ja": "角速度 {rate} °/s"}})
     >>> say("example", rate=5)
     'turn rate 5 deg/s'
     """

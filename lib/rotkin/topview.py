@@ -30,9 +30,10 @@ from matplotlib.axes import Axes
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle
 
-from ._inputs import instance_of, numeric_array, positive_number
-from .boat import BoatScene, boat_motion, helicopter_path, moment
+from ._inputs import choice, instance_of, numeric_array, positive_number
+from .boat import HELD, BoatScene, boat_motion, helicopter_path, moment
 from .labels import say  # rotkin.text's say, with the drawing code's entries registered
+from .rotation import rotation_matrix
 from .termcharts import (
     TERM_COLORS,
     TERM_LABELS,
@@ -67,6 +68,22 @@ _V_COLOR = "tab:cyan"
 
 def _check_scene(func: str, scene) -> BoatScene:
     return instance_of(func, "scene", scene, BoatScene, "a BoatScene (from rotkin.boat.boat_scene)")
+
+
+def _paths(t, s: BoatScene, held: str):
+    """The boat's and the helicopter's paths on the fixed axes, and the helicopter's as the
+    radar sees it (on the boat's axes of each time), over the times ``t``: the motion of
+    :func:`rotkin.boat.moment` with this ``held``."""
+    r_B, theta = boat_motion(t, s.speed, s.turn_rate)
+    tt = t[:, None]
+    if held == "ground":  # the scene's own v and a (its a_B too), carried on over the ground
+        r_A = s.r_AB + s.velocity * tt + 0.5 * s.acceleration * tt**2
+        R = rotation_matrix([0.0, 0.0, 1.0], theta)
+        r_rel = np.einsum("nji,nj->ni", R, r_A - r_B)  # R^T (r_A - r_B)
+    else:
+        r_A = helicopter_path(t, s.speed, s.turn_rate, s.r_AB, s.v_rel, s.a_rel)
+        r_rel = s.r_AB + s.v_rel * tt + 0.5 * s.a_rel * tt**2
+    return r_B, r_A, r_rel
 
 
 def sketch_boat_axes(ax, r_AB=None) -> None:
@@ -166,6 +183,8 @@ class TopView:
         Fixed limits (m); by default they hold both paths, the arrows and a near circle.
     legend : bool, default True
         Draw a legend at ``legend_loc`` (a fixed place redraws faster than "best").
+    held : {"radar", "ground"}, default "radar"
+        What the helicopter holds after t = 0 (:func:`rotkin.boat.helicopter_path`).
 
     Raises
     ------
@@ -196,10 +215,12 @@ class TopView:
         ylim=None,
         legend=True,
         legend_loc="best",
+        held="radar",
     ):
         func = "TopView"
         self.ax = _check_axes(func, ax)
         _check_scene(func, scene)
+        self.held = choice(func, "held", held, HELD)
         self.window = positive_number(func, "window", window)
         self.v_scale = positive_number(func, "v_scale", v_scale)
         self.a_scale = positive_number(func, "a_scale", a_scale)
@@ -306,10 +327,8 @@ class TopView:
         else:  # a straight course has no circle
             self.circle.set_visible(False)
             self.centre.set_data([], [])
-        r_B, _ = boat_motion(self.t, s.speed, s.turn_rate)
-        dots_B, _ = boat_motion(self.t_dots, s.speed, s.turn_rate)
-        r_A = helicopter_path(self.t, s.speed, s.turn_rate, s.r_AB, s.v_rel, s.a_rel)
-        dots_A = helicopter_path(self.t_dots, s.speed, s.turn_rate, s.r_AB, s.v_rel, s.a_rel)
+        r_B, r_A, _ = _paths(self.t, s, self.held)
+        dots_B, dots_A, _ = _paths(self.t_dots, s, self.held)
         self.boat_line.set_data(r_B[:, 0], r_B[:, 1])
         self.boat_dots.set_data(dots_B[:, 0], dots_B[:, 1])
         self.heli_line.set_data(r_A[:, 0], r_A[:, 1])
@@ -357,8 +376,8 @@ register({
     "twoviews.helicopter": {"en": "helicopter A", "ja": "ヘリコプター A"},
     "twoviews.velocities": {"en": "velocities × {v_scale:g} s", "ja": "速度 × {v_scale:g} s"},
     "twoviews.a_B": {"en": "boat's $a_B$ {a}", "ja": "船の $a_B$ {a}"},
-    "twoviews.a": {"en": "ground: $a$ {a}", "ja": "地上: $a$ {a}"},
-    "twoviews.a_rel": {"en": "radar: $a_{{rel}}$ {a}", "ja": "レーダ: $a_{{rel}}$ {a}"},
+    "twoviews.a": {"en": "ground: $a$ {a}", "ja": "地上：$a$ {a}"},
+    "twoviews.a_rel": {"en": "radar: $a_{{rel}}$ {a}", "ja": "レーダ：$a_{{rel}}$ {a}"},
     "twoviews.ground_now": {"en": "t = {t:+.1f} s: |a| = {size:.1f} m/s²",
                             "ja": "t = {t:+.1f} s: |a| = {size:.1f} m/s²"},
     "twoviews.radar_now": {"en": "t = {t:+.1f} s: |a_rel| = {size:.1f} m/s²",
@@ -394,6 +413,11 @@ class TwoViews:
     ground_lim, radar_lim : pair of pairs of float, optional
         Fixed ``(xlim, ylim)`` of each view (m); by default they hold the paths and arrows
         of the whole window for ``scene``.
+    held : {"radar", "ground"}, default "radar"
+        What the helicopter holds after t = 0 (:func:`rotkin.boat.moment`): the radar's
+        a_rel, or its acceleration over the ground (then the radar's a_rel changes).
+    fontsize : float, default 9
+        The size (points) of the two read-outs in the views' corners.
 
     Raises
     ------
@@ -429,6 +453,8 @@ class TwoViews:
         a_scale=25.0,
         ground_lim=None,
         radar_lim=None,
+        held="radar",
+        fontsize=9,
     ):
         func = "TwoViews"
         what = "a matplotlib Axes (from plt.subplots)"
@@ -438,6 +464,8 @@ class TwoViews:
         self.window = positive_number(func, "window", window)
         self.v_scale = positive_number(func, "v_scale", v_scale)
         self.a_scale = positive_number(func, "a_scale", a_scale)
+        self.held = choice(func, "held", held, HELD)
+        fontsize = positive_number(func, "fontsize", fontsize)
         self.t = np.linspace(-self.window, self.window, 121)
         self.time = float(numeric_array(func, "time", time, ()))
 
@@ -463,7 +491,14 @@ class TwoViews:
         box = {"boxstyle": "round", "fc": "white", "ec": "0.7", "alpha": 0.9}
         self.ground_text, self.radar_text = (
             ax.text(
-                0.03, 0.96, "", transform=ax.transAxes, va="top", fontsize=9, bbox=box, zorder=7
+                0.03,
+                0.96,
+                "",
+                transform=ax.transAxes,
+                va="top",
+                fontsize=fontsize,
+                bbox=box,
+                zorder=7,
             )
             for ax in (g, r)
         )
@@ -518,17 +553,14 @@ class TwoViews:
         """Redraw for another scene and/or time (s), moving the existing artists."""
         if scene is not None:
             s = _check_scene("TwoViews.update", scene)
-            r_B, _ = boat_motion(self.t, s.speed, s.turn_rate)
-            r_A = helicopter_path(self.t, s.speed, s.turn_rate, s.r_AB, s.v_rel, s.a_rel)
-            tt = self.t[:, None]
-            r_rel = s.r_AB + s.v_rel * tt + 0.5 * s.a_rel * tt**2
+            r_B, r_A, r_rel = _paths(self.t, s, self.held)
             self.boat_path.set_data(r_B[:, 0], r_B[:, 1])
             self.heli_path.set_data(r_A[:, 0], r_A[:, 1])
             self.rel_path.set_data(r_rel[:, 0], r_rel[:, 1])
             self.scene = s
         if time is not None:
             self.time = float(numeric_array("TwoViews.update", "time", time, ()))
-        m = self.now = moment(self.scene, self.time)
+        m = self.now = moment(self.scene, self.time, held=self.held)
         tiny = 1e-6
         b, a = m["r_B"][:2], m["r_A"][:2]
         self.boat_now.set_data([b[0]], [b[1]])
@@ -559,7 +591,7 @@ class TwoViews:
         """Where the moving arrows reach over the window (heads and tails), for the limits."""
         points = []
         for t in np.linspace(-self.window, self.window, 9):
-            m = moment(self.scene, t)
+            m = moment(self.scene, t, held=self.held)
             for start, vector, scale in keys(m):
                 points.append([start[:2], start[:2] + scale * vector[:2]])
         return points
