@@ -195,6 +195,45 @@ class _SliderFigure:
         """The figure as it is now, as PNG bytes (the same bytes for the same values)."""
         return self._png
 
+    def film(self, name: str, values, *, fps: float = 2.0):
+        """Film the figure as the slider ``name`` runs through ``values``, and show that
+        animation in the explorer's place where there are no widgets (a stored notebook, the
+        RISE slideshow): the explorer's own view, not another cell's. The slider goes back
+        to its value afterwards.
+
+        Returns
+        -------
+        rotkin.animation.AnimatedImage
+            The frames, one per value (at least two).
+
+        Raises
+        ------
+        TypeError
+            If ``name`` is not one of the sliders'.
+        ValueError
+            If a value is outside the slider's range.
+        """
+        from .animation import animate
+
+        func = f"{self._name}.film"
+        known_keywords(func, {name: None}, self._specs)
+        frames = [self._value(func, name, value) for value in values]
+        start = self._values[name]
+        movie = animate(
+            self.figure,
+            lambda value: self.update(**{name: value}),
+            frames,
+            fps=fps,
+            moving=self._moving,
+            close=False,
+        )
+        for artist in self._moving:  # animate hands them back to the full draw: take them back
+            artist.set_animated(True)
+        self._background = None
+        self.update(**{name: start})
+        self._animation = movie
+        return movie
+
     def close(self) -> None:
         """Close the widgets (the figure is not managed by pyplot and needs no closing)."""
         self.widget.close()
