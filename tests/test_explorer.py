@@ -239,3 +239,23 @@ def test_the_animation_takes_the_still_frame_s_place():
     with_movie.close()
     with pytest.raises(TypeError, match="animation"):
         explorer.Explorer(animation=b"GIF89a")
+
+
+def test_film_makes_the_explorer_s_own_stand_in():
+    """Explorer.film: the explorer's own figure as one slider runs, shown where there are no
+    widgets (notebook 05 stores it in place of another cell's animation); the slider goes back."""
+    ex = explorer.Explorer(held="ground")
+    movie = ex.film("v_rel_scale", [0.0, 1.0, 2.0])
+    assert movie.frames == 3 and movie.size == tuple(ex.figure.canvas.get_width_height())
+    bundle = ex._repr_mimebundle_()
+    assert base64.b64decode(bundle["image/gif"]) == movie.data and "image/png" not in bundle
+    assert ex.sliders["v_rel_scale"].value == 1.0 and ex._values["v_rel_scale"] == 1.0
+    before = ex.frame_png()
+    ex.update(time=3.0)  # the explorer still redraws after filming
+    assert ex.frame_png() != before
+    np.testing.assert_allclose(ex.now["a_A"], ex.scene.acceleration)  # held="ground": a stays
+    with pytest.raises(TypeError, match="film"):
+        ex.film("colour", [0.0, 1.0])
+    with pytest.raises(ValueError, match="v_rel_scale"):
+        ex.film("v_rel_scale", [0.0, 5.0])
+    ex.close()
