@@ -194,3 +194,10 @@ def test_the_animation_s_flight_holds_over_its_window():
     assert max(sizes) - min(sizes) > 1  # the radar's a_rel varies
     radar_held = [np.linalg.norm(boat.moment(scene, t)["a_A"]) for t in (-10.0, 10.0)]
     assert max(radar_held) > 20  # what the old window did: the ground's |a| reached 20.6 m/s²
+
+
+def test_the_top_view_s_title_says_what_the_numbers_say():
+    """'Ahead to starboard, the helicopter heads aft, to port; its acceleration points mostly
+    to port': r_A/B ahead (x > 0) and to starboard (y < 0), v aft and to port, a mostly +y."""
+    v, a = (np.array([float(c) for c in x]) for x in exact_motion(15 * W))  # the exact a_B
+    assert R_AB[0] > 0 > R_AB[1] and v[0] < 0 < v[1] and a[1] > abs(a[0])
