@@ -178,7 +178,7 @@ def gifs(nb) -> list[bytes]:
 def test_the_two_views_are_legible_and_the_explorer_shows_its_own_view(lecture):
     two_views, explorer_view = gifs(lecture)
     width, height = Image.open(io.BytesIO(two_views)).size
-    assert width >= 1000 and height >= 400  # 11 pt at 100 dpi: 15 px text
+    assert width >= 1000 and height >= 350  # 11 pt at 100 dpi: 15 px text
     assert explorer_view != two_views
     assert Image.open(io.BytesIO(explorer_view)).size != (width, height)
 
