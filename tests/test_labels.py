@@ -18,7 +18,7 @@ from rotkin import explorer, figures, labels, termcharts, topview
 TERMS_JA = [
     "原点の加速度\n$a_B$",
     "相対加速度\n$a_{rel}$",
-    "接線加速度\n$\\alpha \\times r_{A/B}$",
+    "接線加速度（オイラーの加速度とも）\n$\\alpha \\times r_{A/B}$",
     "コリオリの加速度\n$2\\omega \\times v_{rel}$",
     "求心加速度\n$\\omega \\times (\\omega \\times r_{A/B})$",
     "和 $a$",
@@ -80,9 +80,11 @@ def test_term_charts_in_japanese(japanese, scene):
     assert ax_bars.get_ylabel() == "成分 (m/s²)"
     termcharts.TermMagnitudes(ax_sizes, scene)
     ticks = [t.get_text() for t in ax_sizes.get_yticklabels()]
-    # beside the explorer's radar view, the longest name on two lines
-    assert ticks[3] == "コリオリの\n加速度\n$2\\omega \\times v_{rel}$"
-    assert ticks[:3] + ticks[4:] == TERMS_JA[:3] + TERMS_JA[4:]
+    assert ticks[2:4] == [  # beside the explorer's radar view: a short name, a long one broken
+        "接線加速度\n$\\alpha \\times r_{A/B}$",
+        "コリオリの\n加速度\n$2\\omega \\times v_{rel}$",
+    ]
+    assert ticks[:2] + ticks[4:] == TERMS_JA[:2] + TERMS_JA[4:]
     assert ax_sizes.get_xlabel() == "大きさ (m/s²)"
     every_glyph_drawn(fig)
 

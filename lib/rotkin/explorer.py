@@ -195,6 +195,45 @@ class _SliderFigure:
         """The figure as it is now, as PNG bytes (the same bytes for the same values)."""
         return self._png
 
+    def film(self, name: str, values, *, fps: float = 2.0):
+        """Film the figure as the slider ``name`` runs through ``values``, and show that
+        animation in the explorer's place where there are no widgets (a stored notebook, the
+        RISE slideshow): the explorer's own view, not another cell's. The slider goes back
+        to its value afterwards.
+
+        Returns
+        -------
+        rotkin.animation.AnimatedImage
+            The frames, one per value (at least two).
+
+        Raises
+        ------
+        TypeError
+            If ``name`` is not one of the sliders'.
+        ValueError
+            If a value is outside the slider's range.
+        """
+        from .animation import animate
+
+        func = f"{self._name}.film"
+        known_keywords(func, {name: None}, self._specs)
+        frames = [self._value(func, name, value) for value in values]
+        start = self._values[name]
+        movie = animate(
+            self.figure,
+            lambda value: self.update(**{name: value}),
+            frames,
+            fps=fps,
+            moving=self._moving,
+            close=False,
+        )
+        for artist in self._moving:  # animate hands them back to the full draw: take them back
+            artist.set_animated(True)
+        self._background = None
+        self.update(**{name: start})
+        self._animation = movie
+        return movie
+
     def close(self) -> None:
         """Close the widgets (the figure is not managed by pyplot and needs no closing)."""
         self.widget.close()
@@ -218,7 +257,8 @@ class Explorer(_SliderFigure):
     9 points = 13.75 pixels and stays readable when projected) shows, at time t, the ground's
     view and the radar's side by side (:class:`rotkin.topview.TwoViews`) and the five terms'
     magnitudes then (:class:`rotkin.termcharts.TermMagnitudes`), for the note's radar data at
-    t = 0 carried on (a_rel held) with the exact a_B = v_B omega.
+    t = 0 carried on (a_rel held, or with ``held="ground"`` the ground's a held) with the
+    exact a_B = v_B omega.
 
     Parameters
     ----------
@@ -235,6 +275,10 @@ class Explorer(_SliderFigure):
         RISE slideshow), e.g. the same two views as t runs; without it, a PNG of the frame.
     dpi : float, default 110
         The figure's resolution, 20 to 300.
+    held : {"radar", "ground"}, default "radar"
+        What the helicopter holds as t moves (:func:`rotkin.boat.moment`): the radar's
+        a_rel, or its acceleration over the ground, along a simple path (then the radar's
+        a_rel changes with t).
 
     Attributes
     ----------
@@ -279,6 +323,7 @@ class Explorer(_SliderFigure):
         time=0.0,
         animation=None,
         dpi=110,
+        held="radar",
     ):
         values = {
             "turn_rate_deg": turn_rate_deg,
@@ -305,6 +350,7 @@ class Explorer(_SliderFigure):
             v_scale=2.0,
             ground_lim=((-450, 1250), (-850, 550)),
             radar_lim=((-350, 1150), (-400, 1000)),
+            held=held,
         )
         self.now = self.view.now
         ax_ground.set_title(say("explorer.ground"), fontsize=11)

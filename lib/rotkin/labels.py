@@ -127,7 +127,7 @@ _TERM_TEXTS = {
     "origin": {"en": r"$a_B$", "ja": "原点の加速度\n" r"$a_B$"},
     "relative": {"en": r"$a_{{rel}}$", "ja": "相対加速度\n" r"$a_{{rel}}$"},
     "euler": {"en": r"$\alpha \times r_{{A/B}}$",
-              "ja": "接線加速度\n" r"$\alpha \times r_{{A/B}}$"},
+              "ja": "接線加速度（オイラーの加速度とも）\n" r"$\alpha \times r_{{A/B}}$"},
     "coriolis": {"en": r"$2\omega \times v_{{rel}}$",
                  "ja": "コリオリの加速度\n" r"$2\omega \times v_{{rel}}$"},
     "centripetal": {"en": r"$\omega \times (\omega \times r_{{A/B}})$",
@@ -137,16 +137,17 @@ _TERM_TEXTS = {
 # fmt: on
 register({f"term.{name}": texts for name, texts in _TERM_TEXTS.items()})
 # The magnitude chart's tick labels sit in a narrow gap beside the explorer's radar view:
-# there the longest Japanese name breaks after its "の" (コリオリの / 加速度).
-_LONG = ("coriolis",)
-register(
-    {
-        f"tick.{name}": {**texts, "ja": texts["ja"].replace("の", "の\n", 1)}
-        if name in _LONG
-        else texts
-        for name, texts in _TERM_TEXTS.items()
-    }
-)
+# there the Coriolis term's Japanese name breaks after its "の" (コリオリの / 加速度), and
+# the α × r term goes by its short name, 接線加速度.
+_TICKS = {
+    **_TERM_TEXTS,
+    "euler": {**_TERM_TEXTS["euler"], "ja": "接線加速度\n" r"$\alpha \times r_{{A/B}}$"},
+    "coriolis": {
+        **_TERM_TEXTS["coriolis"],
+        "ja": _TERM_TEXTS["coriolis"]["ja"].replace("の", "の\n", 1),
+    },
+}
+register({f"tick.{name}": texts for name, texts in _TICKS.items()})
 
 #: the five terms and their sum as the note writes them (matplotlib mathtext), in the
 #: language in use when read; in Japanese with their names on a line above (相対加速度 ...)
