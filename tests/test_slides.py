@@ -78,14 +78,19 @@ def test_what_to_remember_is_the_last_section(nb):
 
 
 #: the first words of a speaker note, in each edition: the title slide's, and every other's
+#: A note is one blockquote paragraph ("> " opens it, the lines after it continue it), so the
+#: notebook view sets it apart from the lecture with a bar and an indent while RISE's speaker
+#: view shows it whole (a cell with its source hidden would show only its first line there).
 TITLE_NOTE = {
-    False: re.compile(r"^\*\*Instructor · (\d+) min in all · this slide (\d+) min\.\*\* \S"),
-    True: re.compile(r"^\*\*講師用 · 全 (\d+) 分 · このスライド (\d+) 分。\*\*\s?\S"),
+    False: re.compile(r"^> \*\*Instructor · (\d+) min in all · this slide (\d+) min\.\*\* \S"),
+    True: re.compile(r"^> \*\*講師用 · 全 (\d+) 分 · このスライド (\d+) 分。\*\*\s?\S"),
 }
 SLIDE_NOTE = {
-    False: re.compile(r"^\*\*Instructor · (\d+) min\.\*\* \S"),
-    True: re.compile(r"^\*\*講師用 · (\d+) 分。\*\*\s?\S"),
+    False: re.compile(r"^> \*\*Instructor · (\d+) min\.\*\* \S"),
+    True: re.compile(r"^> \*\*講師用 · (\d+) 分。\*\*\s?\S"),
 }
+#: a line that would end the note's blockquote paragraph and start a block of its own
+BLOCK_START = re.compile(r"^\s*([-*+]\s|>|#{1,6}\s|\||\d+[.)]\s|```)|^\s*$")
 
 
 def slides_of(nb) -> list[list]:
@@ -107,6 +112,14 @@ def test_every_slide_has_one_speaker_note(nb):
         notes = [c for c in group if slide_type(c) == "notes"]
         assert len(notes) == 1, f"slide {heading_of(group)!r} has {len(notes)} speaker notes"
         assert notes[0].cell_type == "markdown", f"slide {heading_of(group)!r}: a code note"
+
+
+def test_speaker_notes_are_set_apart_as_one_quoted_paragraph(nb):
+    for group in slides_of(nb):
+        for note in (c.source for c in group if slide_type(c) == "notes"):
+            assert note.startswith("> "), f"slide {heading_of(group)!r}: the note is not quoted"
+            breaks = [line for line in note.splitlines()[1:] if BLOCK_START.match(line)]
+            assert not breaks, f"slide {heading_of(group)!r}: the quote ends at {breaks[0]!r}"
 
 
 def test_speaker_notes_give_minutes_that_add_up(nb):
