@@ -41,12 +41,24 @@ VARIANTS: list[tuple[str, str, str]] = [
     # (name, regular expression, what to write instead)
     ("旋回率", r"旋回率", "角速度 [9]"),
     ("「回転の割合」", r"(?:回転|旋回)の\*?割合", "角速度、角加速度 [9]"),
-    ("割合 for a rate", r"(?<!した)(?<!に対する)(?<!回転の)(?<!旋回の)割合", "角速度、角加速度; 「一定割合」 only in a quotation [9]"),
-    ("輸送定理", r"輸送定理", "回転座標系でのベクトルの時間微分の公式（英語では transport theorem） [3]"),
+    (
+        "割合 for a rate",
+        r"(?<!した)(?<!に対する)(?<!回転の)(?<!旋回の)割合",
+        "角速度、角加速度; 「一定割合」 only in a quotation [9]",
+    ),
+    (
+        "輸送定理",
+        r"輸送定理",
+        "回転座標系でのベクトルの時間微分の公式（英語では transport theorem） [3]",
+    ),
     ("_{moving}, _{fixed}", r"_\{(?:\\text\{)?(?:moving|fixed|rotating)", "_{回転}, _{静止} [2]"),
     ("車輪", r"車輪", "回転体、ロータ [6]"),
     ("bare [\\omega]_\\times", r"\[\\omega\]_\\times", "the 略記 $[\\vec\\omega]_\\times$ [1]"),
-    ("見出し for a notebook's part", r"見出し ?[0-9０-９]|(?<!ノート)(?<!ノート自身)の見出し", "項 [8]"),
+    (
+        "見出し for a notebook's part",
+        r"見出し ?[0-9０-９]|(?<!ノート)(?<!ノート自身)の見出し",
+        "項 [8]",
+    ),
     (
         "第 N 節 for a notebook's part",
         r"ノートブック ?\d* ?の第 ?\d+ ?節|(?:この|本|下の|上の|次の|前の|その)第 ?\d+ ?節|第 ?(?:[7-9]|\d\d) ?節",
@@ -57,7 +69,11 @@ VARIANTS: list[tuple[str, str, str]] = [
     # one spelling for each of the glossary's terms
     ("another 静止座標系", r"固定座標|静止系", "静止座標系"),
     ("another 回転座標", r"動座標|移動座標|(?<!の)回転系", "回転座標"),
-    ("another 座標変換マトリクス", r"座標変換行列|変換行列|回転行列|回転マトリクス", "座標変換マトリクス"),
+    (
+        "another 座標変換マトリクス",
+        r"座標変換行列|変換行列|回転行列|回転マトリクス",
+        "座標変換マトリクス",
+    ),
     ("another 角速度", r"回転率", "角速度"),
     ("another 相対速度/相対加速度", r"相対的な(?:速度|加速度)", "相対速度、相対加速度"),
     ("another 牽連加速度", r"(?:運搬|輸送|牽引)加速度", "牽連加速度"),
@@ -65,12 +81,27 @@ VARIANTS: list[tuple[str, str, str]] = [
     ("another 接線加速度", r"接線方向加速度", "接線加速度"),
     ("another ロドリゲスの公式", r"ロドリゲス(?:の回転)?公式|ロドリーグ", "ロドリゲスの公式"),
     # word-for-word translation, mistranslation and imprecision that issue 23 names
-    ("直訳調", r"食い違うこともありえた|食い違いうる|静止座標系の軸の上の|回し上げ|物理としては ?14 ?桁|から「まとめ」へ進めば",
-     "issue 23's rewording [7]"),
+    (
+        "直訳調",
+        r"食い違うこともありえた|食い違いうる|静止座標系の軸の上の|回し上げ|物理としては ?14 ?桁|から「まとめ」へ進めば",
+        "issue 23's rewording [7]",
+    ),
     ("引き返して", r"引き返して", "左舷正横より後方へ向かう針路で船の横を通り過ぎ [5]"),
-    ("オイラーの加速度 as a common name", r"ふつうに使われる", "接線加速度（オイラーの加速度とも） [4]"),
-    ("g alone", r"実際の加速度はまっすぐ下向きの ?g ?だけ", "g₀ and the plumb-line g = g₀ − ω × (ω × r) [10]"),
-    ("00's old promises", r"英語版はこれを|ノートは二つの語を使い分けている", "[ω]× as a 略記; a reading of the note [1, 14]"),
+    (
+        "オイラーの加速度 as a common name",
+        r"ふつうに使われる",
+        "接線加速度（オイラーの加速度とも） [4]",
+    ),
+    (
+        "g alone",
+        r"実際の加速度はまっすぐ下向きの ?g ?だけ",
+        "g₀ and the plumb-line g = g₀ − ω × (ω × r) [10]",
+    ),
+    (
+        "00's old promises",
+        r"英語版はこれを|ノートは二つの語を使い分けている",
+        "[ω]× as a 略記; a reading of the note [1, 14]",
+    ),
 ]
 
 #: the one way each glossary term is spelt, and that spelling's own pattern (so that an
@@ -216,7 +247,9 @@ def test_the_rules_catch_what_they_name_and_spare_the_allowed_forms():
     assert not HALF_WIDTH_COLON.search("t = {t:+.1f} s: |a| = {size:.1f}")
     assert HALF_WIDTH_COLON.search("左へ旋回:") and HALF_WIDTH_COLON.search("レーダ: ヘリコプター")
     assert not HALF_WIDTH_COLON.search("左へ旋回：ω は +z 方向")
-    assert HALF_WIDTH_COLON.search("演習問題 5: 正解") and HALF_WIDTH_COLON.search("演習問題 {n}: 正解")
+    assert HALF_WIDTH_COLON.search("演習問題 5: 正解") and HALF_WIDTH_COLON.search(
+        "演習問題 {n}: 正解"
+    )
     assert not HALF_WIDTH_COLON.search("時刻 {t:+.1f} s")
 
 
