@@ -106,7 +106,7 @@ def cell_times(path: Path) -> list[tuple[float, str, bool]]:
         record_timing=True,
         resources={"metadata": {"path": str(path.parent)}},
     ).execute()
-    times, on_path = [], True
+    times, on_path = [], "further" not in path.parts  # an appendix is off the note's path
     for cell in nb.cells:
         if cell.cell_type == "markdown" and BEYOND_THE_NOTE.search(cell.source):
             on_path = False
@@ -203,7 +203,7 @@ def bench_notebooks(repeats: int, summary: list) -> str:
     )
     summary.append(
         [
-            "notebooks: the note's path (before 'Going further') / floor, worst notebook",
+            "notebooks: the note's path (a lecture, appendices aside) / floor, worst notebook",
             "≤ 2×",
             f"{path_worst[0]:.2f}× (`{path_worst[1]}`)",
             met(path_worst[0] <= 2),
@@ -641,6 +641,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--repeats", type=int, default=5, help="runs of each notebook")
     parser.add_argument("--quick", action="store_true", help="1 run each, skip pytest")
     parser.add_argument("--skip-pytest", action="store_true", help="do not time pytest")
+    parser.add_argument("--only-pytest", action="store_true", help="time pytest alone")
     parser.add_argument("--peak-rss", nargs=2, metavar=("OP", "N"), help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     if args.peak_rss:
@@ -659,6 +660,11 @@ def main(argv: list[str] | None = None) -> int:
             summary.append([name, "", f"failed: {type(err).__name__}: {err}", "**no**"])
             return f"{name}: failed ({type(err).__name__}: {err})"
 
+    if args.only_pytest:
+        section("pytest", bench_pytest)
+        print(f"Machine: {machine()}.\n")
+        print(table(["measure", "target", "measured", "met"], summary))
+        return 0
     notebooks = section("notebooks", bench_notebooks, repeats)
     if not (args.quick or args.skip_pytest):
         section("pytest", bench_pytest)
