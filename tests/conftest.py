@@ -1,8 +1,4 @@
-"""Shared test set-up.
-
-nbval starts each notebook's kernel from this process's environment, so fixing the hash
-seed here makes set iteration (and anything that depends on it) the same in every run, and
-matplotlib is told to draw without a screen.
+"""Shared fixtures and data of the unit tests.
 
 ``VALID`` (a valid call of each public vector function, by argument name) is shared by
 tests/test_inputs.py, which spoils each argument in turn, and tests/test_reliability.py,
@@ -13,46 +9,16 @@ by the tests of rotkin.boat, rotkin.termcharts and rotkin.topview, with the fixt
 The ``nb`` fixture gives each stored notebook of the set in turn, for the tests that read
 notebooks without running them (hygiene, slides).
 
-Two settings make the suite trustworthy on a busy machine and strict about what a reader sees:
-
-* hypothesis runs with no deadline (a slow example on a loaded 2-core machine is not a
-  failure; timings live in tests/benchmarks/), and under CI derandomized, so a CI failure
-  can be reproduced with ``CI=true pytest ...``;
-* nbval compares every output a reader sees, PNG and JPEG images included (nbval skips them
-  unless told otherwise). The stored outputs are byte-deterministic, so a changed colour,
-  label or figure in rotkin without regenerated notebooks fails the cell that shows it.
+The environment, hypothesis' profile and nbval's comparison are set in the root conftest.py.
 """
 
 import math
-import os
 
 import nbformat
 import numpy as np
 import pytest
-from hypothesis import settings
-from nbval.plugin import IPyNbFile
 
 from notebook_tools import NOTEBOOKS, notebook_paths
-
-os.environ["PYTHONHASHSEED"] = "0"
-os.environ.setdefault("MPLBACKEND", "module://matplotlib_inline.backend_inline")
-
-settings.register_profile("suite", deadline=None)
-settings.register_profile("ci", deadline=None, derandomize=True)
-settings.load_profile("ci" if os.environ.get("CI") else "suite")
-
-#: the MIME types nbval leaves out of its comparison unless run with --nbdime (which does
-#: not work here); the stored images are deterministic, so they are compared like text
-IMAGES = ("image/png", "image/jpeg")
-_nbval_init = IPyNbFile.__init__
-
-
-def _compare_images_too(self, *args, **kwargs):
-    _nbval_init(self, *args, **kwargs)
-    self.skip_compare = tuple(k for k in self.skip_compare if k not in IMAGES)
-
-
-IPyNbFile.__init__ = _compare_images_too
 
 V = [1.0, 2.0, 3.0]
 ZERO = [0.0, 0.0, 0.0]
