@@ -237,10 +237,15 @@ def test_run_all_cells_in_jupyterlab(session, screenshots, name):
     where = f"(see {shot})"
 
     code = [c for c in nb.cells if c.cell_type == "code" and c.source.strip()]
+    # a folded cell (hide-input: it only draws or formats) shows no prompt; its output shows
+    # that it ran (the figures are counted below)
+    shown = [
+        n for n, c in enumerate(code, 1) if not c.metadata.get("jupyter", {}).get("source_hidden")
+    ]
     assert not seen["errors"], f"a cell shows an error or stderr {where}: {seen['errors']}"
     assert not seen["widgetErrors"], f"a widget did not display {where}: {seen['widgetErrors']}"
     assert not seen["dialogs"], f"a dialog is open {where}: {seen['dialogs']}"
-    ran = seen["prompts"] == [f"[{i}]:" for i in range(1, len(code) + 1)]
+    ran = seen["prompts"] == [f"[{n}]:" for n in shown]
     assert ran, f"not every code cell ran, in order {where}: {seen['prompts']}"
 
     assert not seen["mathErrors"], f"MathJax could not typeset a formula {where}"
