@@ -30,8 +30,8 @@ WORDS = {
         ),
         "figure": "Figure",
         "animation": "Animation",
-        "of_page": "of “{title}”",
-        "part": "in the part “{heading}”",
+        "alt": "{kind} {number} of “{title}”",
+        "alt_part": ", in the part “{part}”",
     },
     "ja": {
         "notes": "講師用メモ",
@@ -43,8 +43,8 @@ WORDS = {
         ),
         "figure": "図",
         "animation": "アニメーション",
-        "of_page": "（「{title}」）",
-        "part": "：項「{heading}」",
+        "alt": "{kind} {number}（「{title}」）",
+        "alt_part": "：項「{part}」",
     },
 }
 
@@ -175,43 +175,31 @@ def run_cell(name: str, command: str, words: dict) -> dict:
 
 
 def transform_notebook(nb: dict, *, docname: str, edition: str, command: str) -> dict:
+    """Fold the speaker notes and add the box that names the command (on the parsed copy)."""
     words = WORDS[edition]
     cells = nb.get("cells", [])
-    title = ""
-    heading = ""
-    figure = 0
     for cell in cells:
-        if cell.get("cell_type") == "markdown":
-            if is_speaker_note(cell):
-                fold_note(cell, words)
-                continue
-            for line in _source(cell).splitlines():
-                found = re.match(r"^(#{1,3})\s+(.*)$", line)
-                if found:
-                    heading = latex_to_plain(found.group(2))
-                    if not title and found.group(1) == "#":
-                        title = heading
-            continue
-        for output in cell.get("outputs", []):
-            data = output.get("data", {})
-            mimes = [m for m in ("image/gif", "image/png", "image/jpeg") if m in data]
-            if not mimes:
-                continue
-            figure += 1
-            kind = words["animation"] if mimes[0] == "image/gif" else words["figure"]
-            alt = f"{kind} {figure} " + words["of_page"].format(title=title)
-            if heading and heading != title:
-                alt += " " + words["part"].format(heading=heading)
-            if edition == "ja":
-                alt = alt.replace(" （", "（").replace(" ：", "：")
-            metadata = output.setdefault("metadata", {})
-            for mime in mimes:
-                entry = metadata.setdefault(mime, {})
-                entry.setdefault("alt", alt)
+        if is_speaker_note(cell):
+            fold_note(cell, words)
     if cells and command:
         name = docname.rsplit("/", 1)[-1] + ".ipynb"
         cells.insert(1, run_cell(name, command.format(path=docname + ".ipynb"), words))
     return nb
+
+
+def image_alt(kind: str, number: int, title: str, part: str, edition: str) -> str:
+    """Alt text for an image output that has none.
+
+    >>> image_alt("figure", 2, "04 · Moving frames", "The five terms, by name", "en")
+    'Figure 2 of “04 · Moving frames”, in the part “The five terms, by name”'
+    >>> image_alt("animation", 1, "01 · 座標変換マトリクス R(ê, φ)", "図", "ja")
+    'アニメーション 1（「01 · 座標変換マトリクス R(ê, φ)」）：項「図」'
+    """
+    words = WORDS[edition]
+    alt = words["alt"].format(kind=words[kind], number=number, title=title)
+    if part and part != title:
+        alt += words["alt_part"].format(part=part)
+    return alt
 
 
 # ----------------------------------------------------------------- Sphinx hooks
@@ -230,6 +218,27 @@ def _on_source_read(app, docname: str, source: list[str]) -> None:
     source[0] = json.dumps(nb, ensure_ascii=False)
 
 
+def _on_doctree_read(app, doctree) -> None:
+    """Give every image without alt text one: which figure or animation of the page it is,
+    and the heading of the part that shows it, in the edition's language."""
+    from docutils import nodes
+
+    edition = app.config.language if app.config.language in WORDS else "en"
+    sections = list(doctree.findall(nodes.section))
+    title = latex_to_plain(sections[0][0].astext()) if sections else ""
+    number = 0
+    for image in doctree.findall(nodes.image):
+        if image.get("alt"):
+            continue
+        number += 1
+        kind = "animation" if str(image.get("uri", "")).endswith(".gif") else "figure"
+        section = image.parent
+        while section is not None and not isinstance(section, nodes.section):
+            section = section.parent
+        part = latex_to_plain(section[0].astext()) if section is not None else ""
+        image["alt"] = image_alt(kind, number, title, part, edition)
+
+
 def _on_page_context(app, pagename, templatename, context, doctree) -> None:
     title = context.get("title")
     if title:
@@ -242,5 +251,6 @@ def setup(app):
     # the README's command that opens a notebook, with {path} for the notebook's path
     app.add_config_value("rotkin_run_command", "", "env")
     app.connect("source-read", _on_source_read)
+    app.connect("doctree-read", _on_doctree_read)
     app.connect("html-page-context", _on_page_context)
     return {"parallel_read_safe": True, "parallel_write_safe": True, "version": "1"}
