@@ -305,3 +305,52 @@ def test_the_student_site_has_no_solutions(tmp_path):
     # 00's map may name the folder; no toctree entry and no link may lead there
     assert not re.search(r"^solutions/", index, re.M) and "](solutions/" not in index
     shutil.rmtree(staging)
+
+
+@pytest.mark.book
+def test_a_lecture_s_handout_is_a4_with_its_formulas_and_a_still_animation(tmp_path):
+    """book/handouts.py prints lecture 04 (English): A4 pages, a sane count, the text of a
+    formula and of the five terms, and the line that says where the animation moves."""
+    if (
+        importlib.util.find_spec("nbconvert") is None
+        or importlib.util.find_spec("playwright") is None
+    ):
+        unavailable(f"nbconvert or playwright is missing: {INSTALL_HINT}")
+    for needed, package in (
+        (Path("/usr/bin/chromium"), "chromium"),
+        (Path("/usr/share/javascript/mathjax/MathJax.js"), "libjs-mathjax"),
+    ):
+        if not needed.exists():
+            unavailable(f"{needed} is missing: apt-get install {package}")
+    if shutil.which("pdftotext") is None or shutil.which("pdfinfo") is None:
+        unavailable("pdftotext is missing: apt-get install poppler-utils")
+    start = time.perf_counter()
+    subprocess.run(
+        [
+            sys.executable,
+            str(BOOK / "handouts.py"),
+            "--edition",
+            "en",
+            "--only",
+            "04",
+            "--out",
+            str(tmp_path),
+        ],
+        check=True,
+        cwd=ROOT,
+    )
+    print(f"handout of 04 in {time.perf_counter() - start:.0f} s")
+    pdf = tmp_path / "en" / "04_moving_frames.pdf"
+    info = subprocess.run(["pdfinfo", str(pdf)], capture_output=True, text=True, check=True)
+    pages = int(re.search(r"^Pages:\s+(\d+)", info.stdout, re.M).group(1))
+    assert 4 <= pages <= 20, f"{pages} pages"
+    assert "(A4)" in info.stdout
+    text = subprocess.run(
+        ["pdftotext", str(pdf), "-"], capture_output=True, text=True, check=True
+    ).stdout
+    # a formula's words, from a printed check, and the terms' names from the table
+    assert "v = dr/dt = v_rel + ω × r" in text
+    assert "Coriolis" in text and "centripetal" in text
+    assert "printed here as one still frame" in text
+    # the speaker notes stay out of a student's handout
+    assert "Instructor ·" not in text
