@@ -7,8 +7,9 @@
 Run it with the book's environment (README, "Reading without installing: the book"); it
 prints through Debian's Chromium (/usr/bin/chromium), typesets the math with Debian's MathJax
 (libjs-mathjax) and sets Japanese in a Debian font (fonts-noto-cjk). The PDFs go to
-book/_build/pdf/<edition>/<lecture>.pdf. No notebook is executed: a handout shows the stored
-outputs. For the page, each notebook copy is changed as follows:
+book/_build/pdf/<edition>/<lecture>.pdf, and the formula sheet to formulas.pdf (one page).
+No notebook is executed: a handout shows the stored outputs. For the page, each notebook copy
+is changed as follows:
 
 - the speaker notes are left out, and so is the drawing code of cells tagged ``hide-input``
   (their figures stay);
@@ -73,6 +74,18 @@ table { font-size: 9pt; }
 /* a formula is one piece: the browser must not break it between MathJax's boxes (in a table
    cell it would, at every operator) */
 .MathJax_CHTML, .mjx-chtml { white-space: nowrap !important; }
+"""
+
+
+#: the formula sheet on one page of A4
+ONE_PAGE = """
+@page { size: A4; margin: 10mm 12mm 12mm 12mm; }
+:root { --jp-content-font-size1: 10.5pt; --jp-content-line-height: 1.35; }
+.jp-RenderedHTMLCommon { font-size: 10.5pt !important; }
+.jp-RenderedHTMLCommon h1 { font-size: 16pt !important; margin: 0 0 6pt !important; }
+.jp-RenderedHTMLCommon h2 { font-size: 12.5pt !important; margin: 10pt 0 3pt !important; }
+.jp-RenderedHTMLCommon p { margin: 2pt 0 !important; }
+.MathJax_Display { margin: 5pt 0 !important; }
 """
 
 
@@ -150,7 +163,8 @@ def exporter_class():
             # the lab template links require.js (for widgets, which no lecture stores) from a
             # CDN: leave out every script that would come from outside
             html = re.sub(r'<script[^>]*\ssrc="https?://[^"]*"[^>]*>\s*</script>', "", html)
-            html = html.replace("</head>", f"<style>{PRINT_CSS}</style></head>", 1)
+            style = PRINT_CSS + getattr(self, "extra_css", "")
+            html = html.replace("</head>", f"<style>{style}</style></head>", 1)
             # MathJax's automatic line breaks measure a table cell before the table is laid
             # out, and break every formula in it apart: a formula stays on one line
             html = re.sub(r"automatic:\s*true", "automatic: false", html)
@@ -207,6 +221,13 @@ def handout(path: Path, edition: str, target: Path, work_dir: Path) -> Path:
     source = ROOT / "notebooks" / ("ja" if edition == "ja" else "")
     relative = str(path.relative_to(source))
     nb = for_print(nbformat.read(path, as_version=4), edition=edition, relative=relative)
+    return print_notebook(nb, edition, target, work_dir, label=str(path))
+
+
+def print_notebook(
+    nb, edition: str, target: Path, work_dir: Path, *, label: str, css: str = ""
+) -> Path:
+    """Print a (prepared) notebook to ``target`` as A4 through Debian's Chromium."""
     from traitlets.config import Config
 
     config = Config()
@@ -221,6 +242,7 @@ def handout(path: Path, edition: str, target: Path, work_dir: Path) -> Path:
         exclude_output_prompt=True,
     )
     exporter.work_dir = str(work_dir)
+    exporter.extra_css = css
     title = nb.cells[0].source.splitlines()[0].removeprefix("# ")
     sys.path.insert(0, str(BOOK / "_ext"))
     from rotkin_book import latex_to_plain
@@ -228,12 +250,21 @@ def handout(path: Path, edition: str, target: Path, work_dir: Path) -> Path:
     exporter.footer = latex_to_plain(title).replace("<", "&lt;")
     pdf, _ = exporter.from_notebook_node(nb, resources={"metadata": {"name": title}})
     if exporter.math_errors:
-        raise SystemExit(f"handouts.py: {path}: {exporter.math_errors} formulas failed")
+        raise SystemExit(f"handouts.py: {label}: {exporter.math_errors} formulas failed")
     if exporter.refused:
-        raise SystemExit(f"handouts.py: {path} tried to reach {exporter.refused}")
+        raise SystemExit(f"handouts.py: {label} tried to reach {exporter.refused}")
     target.parent.mkdir(parents=True, exist_ok=True)
     target.write_bytes(pdf)
     return target
+
+
+def formula_sheet(edition: str, target: Path, work_dir: Path) -> Path:
+    """The book's formula sheet (book/pages/formulas.<edition>.md) as a one-page handout."""
+    import nbformat
+
+    text = (BOOK / "pages" / f"formulas.{edition}.md").read_text(encoding="utf-8")
+    nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell(text)])
+    return print_notebook(nb, edition, target, work_dir, label="formula sheet", css=ONE_PAGE)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -270,6 +301,9 @@ def main(argv: list[str] | None = None) -> int:
             start = time.perf_counter()
             target = handout(path, edition, out / edition / f"{path.stem}.pdf", work)
             print(f"handout: {target} ({time.perf_counter() - start:.0f} s)")
+        if not args.only or "formulas" in args.only:
+            target = formula_sheet(edition, out / edition / "formulas.pdf", work)
+            print(f"handout: {target}")
     return 0
 
 

@@ -310,7 +310,8 @@ def test_the_student_site_has_no_solutions(tmp_path):
 @pytest.mark.book
 def test_a_lecture_s_handout_is_a4_with_its_formulas_and_a_still_animation(tmp_path):
     """book/handouts.py prints lecture 04 (English): A4 pages, a sane count, the text of a
-    formula and of the five terms, and the line that says where the animation moves."""
+    formula and of the five terms, and the line that says where the animation moves; and the
+    formula sheet, on one page."""
     if (
         importlib.util.find_spec("nbconvert") is None
         or importlib.util.find_spec("playwright") is None
@@ -333,6 +334,8 @@ def test_a_lecture_s_handout_is_a4_with_its_formulas_and_a_still_animation(tmp_p
             "en",
             "--only",
             "04",
+            "--only",
+            "formulas",
             "--out",
             str(tmp_path),
         ],
@@ -354,3 +357,7 @@ def test_a_lecture_s_handout_is_a4_with_its_formulas_and_a_still_animation(tmp_p
     assert "printed here as one still frame" in text
     # the speaker notes stay out of a student's handout
     assert "Instructor ·" not in text
+    # and the formula sheet prints on one page
+    sheet = tmp_path / "en" / "formulas.pdf"
+    info = subprocess.run(["pdfinfo", str(sheet)], capture_output=True, text=True, check=True)
+    assert re.search(r"^Pages:\s+1$", info.stdout, re.M), info.stdout
