@@ -52,3 +52,8 @@ html_theme_options = {
     "navigation_with_keys": False,
 }
 exclude_patterns = ["_build", "**.ipynb_checkpoints"]
+
+# the fold of a cell tagged hide-input, in the edition's language
+if edition == "ja":
+    nb_code_prompt_show = "コードを表示"
+    nb_code_prompt_hide = "コードを隠す"

@@ -279,9 +279,10 @@ def test_the_search_finds_pages(site, served, browser, edition, word):
 @pytest.mark.book
 def test_the_hide_input_cells_are_folded(site):
     out, _ = site
-    for edition in ("en", "ja"):
+    for edition, show in (("en", "Show code cell source"), ("ja", "コードを表示")):
         html = (out / edition / "04_moving_frames.html").read_text(encoding="utf-8")
         assert html.count('<details class="admonition hide above-input"') >= 1
+        assert show in html
         assert '<details class="speaker-notes" open' not in html
 
 
