@@ -67,6 +67,11 @@ body { font-family: "Noto Sans", "Noto Sans CJK JP", "DejaVu Sans", sans-serif; 
   font-size: 8pt !important; line-height: 1.3 !important;
 }
 .jp-InputArea-editor, .jp-OutputArea-output { overflow: visible !important; }
+/* flex items are as wide as their longest line unless told otherwise: then nothing wraps */
+.jp-Cell, .jp-Cell-inputWrapper, .jp-Cell-outputWrapper, .jp-InputArea, .jp-InputArea-editor,
+.jp-OutputArea, .jp-OutputArea-child, .jp-OutputArea-output, .highlight {
+  min-width: 0 !important; max-width: 100% !important;
+}
 img { max-width: 100% !important; height: auto; }
 .jp-Cell { break-inside: auto; }
 .jp-OutputArea-output img, .jp-RenderedImage { break-inside: avoid; }

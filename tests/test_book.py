@@ -356,6 +356,19 @@ def test_a_lecture_s_handout_is_a4_with_its_formulas_and_a_still_animation(tmp_p
     assert "v = dr/dt = v_rel + ω × r" in text
     assert "Coriolis" in text and "centripetal" in text
     assert "printed here as one still frame" in text
+    # no code line is cut at the page's edge: each one printed is in the text whole (wrapped
+    # lines join once whitespace is dropped; pdftotext loses the ✓ glyph and what follows it)
+    squashed = re.sub(r"\s+", "", text)
+    nb = json.loads((NOTEBOOKS / "04_moving_frames.ipynb").read_text(encoding="utf-8"))
+    printed = [
+        line.split("✓")[0]
+        for cell in nb["cells"]
+        if cell["cell_type"] == "code" and "hide-input" not in cell["metadata"].get("tags", [])
+        for line in "".join(cell["source"]).splitlines()
+    ]
+    assert max(map(len, printed)) > 90, "the check needs a line longer than a page's width"
+    cut = [line for line in printed if re.sub(r"\s+", "", line) not in squashed]
+    assert cut == [], f"code lines cut off: {cut[:3]}"
     # the speaker notes stay out of a student's handout
     assert "Instructor ·" not in text
     # and the formula sheet prints on one page
