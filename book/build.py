@@ -181,6 +181,34 @@ CHOOSER = """<!DOCTYPE html>
 """
 
 
+#: the bundled MathJax's combined builds the pages never load (they load tex-chtml.js, which
+#: holds the loader, TeX input and HTML output; fonts and extensions stay for it to fetch)
+UNUSED_MATHJAX = [
+    "latest.js",
+    "mml-chtml.js",
+    "mml-svg.js",
+    "node-main.js",
+    "tex-chtml-full-speech.js",
+    "tex-chtml-full.js",
+    "tex-mml-chtml.js",
+    "tex-mml-svg.js",
+    "tex-svg-full.js",
+    "tex-svg.js",
+    "output/svg",
+    "output/svg.js",
+]
+
+
+def prune_mathjax(folder: Path) -> None:
+    """Leave out the MathJax files no page loads: about 15 MB of the site's 38 MB."""
+    for name in UNUSED_MATHJAX:
+        path = folder / name
+        if path.is_dir():
+            shutil.rmtree(path)
+        elif path.exists():
+            path.unlink()
+
+
 def build(edition: str, out: Path, *, student: bool, quiet: bool = True) -> Path:
     """Stage, build and place one edition; returns its folder, ``out/<edition>``."""
     # each edition in a work folder of its own: myst-nb writes its outputs next to the
@@ -207,6 +235,7 @@ def build(edition: str, out: Path, *, student: bool, quiet: bool = True) -> Path
         command.insert(3, "-q")
     env = {**os.environ, "BOOK_EDITION": edition}
     subprocess.run(command, check=True, env=env)
+    prune_mathjax(work / "html" / "_static" / "mathjax")
     html = out / edition
     if html.exists():
         shutil.rmtree(html)
