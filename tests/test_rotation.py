@@ -68,6 +68,15 @@ def test_vee_accepts_rounding_but_not_more():
         vee(W, atol=-1)
 
 
+@pytest.mark.parametrize("atol", [-(2**63) - 1, 10**400, float("inf"), float("nan"), True])
+def test_vee_refuses_a_tolerance_out_of_range_by_name(atol):
+    """Ints past int64 and float64 (found by hypothesis in test_reliability) are refused by
+    name like any other bad tolerance, not by numpy's own TypeError."""
+    with pytest.raises(ValueError, match="vee: atol must be a non-negative finite number"):
+        vee(skew([1.0, 2.0, 3.0]), atol=atol)
+    np.testing.assert_allclose(vee(skew([1.0, 2.0, 3.0]), atol=2**63 + 1), [1, 2, 3])
+
+
 def test_vee_symbolic_sees_through_trigonometry():
     t = sp.symbols("t")
     W = sp.Matrix([[0, -(sp.sin(t) ** 2 + sp.cos(t) ** 2), 0], [1, 0, 0], [0, 0, 0]])

@@ -7,6 +7,9 @@ frame: its columns are where the moving unit vectors i, j, k point, in fixed coo
 
 from __future__ import annotations
 
+import contextlib
+import math
+
 import numpy as np
 import sympy as sp
 
@@ -116,14 +119,15 @@ def vee(W, *, atol=1e-9):
     [2],
     [3]])
     """
-    # checked first: a symbolic W of floats uses it too
-    if (
-        isinstance(atol, bool)
-        or not isinstance(atol, (int, float))
-        or not np.isfinite(atol)
-        or atol < 0
-    ):
+    # checked first: a symbolic W of floats uses it too; an int of any size is read as a
+    # float (one past float64's range, or past int64's, would trip numpy later)
+    tolerance = math.nan
+    if isinstance(atol, (int, float)) and not isinstance(atol, bool):
+        with contextlib.suppress(OverflowError):
+            tolerance = float(atol)
+    if not (math.isfinite(tolerance) and tolerance >= 0):
         raise refuse("vee", "atol", f"must be a non-negative finite number; got {atol!r}")
+    atol = tolerance
     if is_symbolic("vee", W=W):
         W = symbolic_matrix("vee", "W", W)
         for i, j in ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)):
