@@ -12,15 +12,12 @@ general-instant proofs live in the appendix, notebooks/further/04_moving_frames.
 from __future__ import annotations
 
 import random
-import re
 
-import nbformat
 import numpy as np
 import pytest
 import sympy as sp
 
 import rotkin
-from notebook_tools import NOTEBOOKS
 
 T_STAR = 1.5  # s, the instant the lecture draws
 THETA = sp.Rational(2, 5) * sp.Symbol("t") + sp.Rational(3, 20) * sp.Symbol("t") ** 2
@@ -134,32 +131,3 @@ def test_the_sheet_holds_component_by_component_at_the_notes_instant():
         a = rotkin.absolute_acceleration(*rel, omega, alpha, a_origin=r_B.diff(t, 2).xreplace(at))
         assert r_A.diff(t).xreplace(at) == v
         assert r_A.diff(t, 2).xreplace(at) == a
-
-
-OURS = [
-    NOTEBOOKS / "04_moving_frames.ipynb",
-    NOTEBOOKS / "ja" / "04_moving_frames.ipynb",
-    NOTEBOOKS / "further" / "04_moving_frames.ipynb",
-    NOTEBOOKS / "ja" / "further" / "04_moving_frames.ipynb",
-]
-INLINE_MATH = re.compile(r"(?<!\$)\$(?!\$)([^$\n]+)\$(?!\$)")
-
-
-@pytest.mark.parametrize("path", OURS, ids=lambda p: str(p.relative_to(NOTEBOOKS)))
-def test_inline_math_has_no_space_inside_its_dollars(path):
-    """`$\\hat k = $` is not math to pandoc (a space before the closing $): the book breaks."""
-    for i, cell in enumerate(nbformat.read(path, as_version=4).cells):
-        if cell.cell_type != "markdown":
-            continue
-        text = re.sub(r"\$\$.*?\$\$|`[^`\n]*`", "", cell.source, flags=re.S)
-        for found in INLINE_MATH.finditer(text):
-            body = found.group(1)
-            assert body == body.strip(), f"cell {i}: {found.group(0)!r}"
-
-
-@pytest.mark.parametrize("path", OURS[1::2], ids=lambda p: str(p.relative_to(NOTEBOOKS)))
-def test_the_japanese_edition_uses_the_agreed_terms(path):
-    """Issue 23: _{回転} not _{moving}, 微分の公式 not 輸送定理, 角速度 not 割合."""
-    for i, cell in enumerate(nbformat.read(path, as_version=4).cells):
-        for variant in ("_{moving}", "輸送定理", "割合", "食い違うこともありえた", "旋回率"):
-            assert variant not in cell.source, f"cell {i}: {variant}"

@@ -131,6 +131,23 @@ def test_animations_move_and_stay_small(nb):
 MAX_NOTEBOOKS_BYTES = 15_000_000
 
 
+#: inline math, $…$, which may run over a line break but not a blank line (display math and
+#: code spans are taken out first)
+INLINE_MATH = re.compile(r"(?<!\$)\$(?!\$)((?:[^$\n]|\n(?![ \t]*\n))+?)\$(?!\$)")
+
+
+def test_inline_math_has_no_space_inside_its_dollars(nb):
+    """`$\\hat k = $` is not math to pandoc (a space before the closing $): the LaTeX and
+    PDF routes print it raw."""
+    for i, cell in enumerate(nb.cells):
+        if cell.cell_type != "markdown":
+            continue
+        text = re.sub(r"\$\$.*?\$\$|`[^`\n]*`", "", cell.source, flags=re.S)
+        for found in INLINE_MATH.finditer(text):
+            body = found.group(1)
+            assert body == body.strip(), f"cell {i}: {found.group(0)!r}"
+
+
 def test_the_notebooks_folder_stays_small():
     size = sum(p.stat().st_size for p in (ROOT / "notebooks").rglob("*.ipynb"))
     assert size < MAX_NOTEBOOKS_BYTES, f"notebooks/ holds {size / 1e6:.1f} MB"
