@@ -571,6 +571,14 @@ def test_a_chained_mistake_names_the_earlier_exercise():
         assert f"Revisit exercise {step} (notebook 03)" in checks.exercise_13(answer).message
 
 
+def test_a_wrong_expression_that_is_no_named_mistake_is_not_yet_not_the_checkers_fault():
+    """A single expression has no components to compare one by one (a reviewer found the
+    check failing with TypeError on it, and blaming itself)."""
+    for answer in (5 * sp.cos(phi) + phi, sp.sin(phi), phi**2):
+        result = checks.exercise_2(answer)
+        assert result.status == "incorrect", (answer, result.message)
+
+
 def test_a_symbolic_verdict_says_how_it_was_compared():
     exact = checks.exercise_2(1 + 2 * sp.cos(phi)).message
     assert "exactly: the difference from the expected answer expands to 0" in exact

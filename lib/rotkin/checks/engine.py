@@ -588,7 +588,11 @@ def _judge_symbolic(ex: Exercise, answer) -> CheckResult:
     for mistake in ex.mistakes:
         if equal_symbolic(ex, answer, mistake.value):
             return _incorrect(ex, compare, mistake)
-    same = [bool(_is_zero(a - e, e)) for a, e in zip(answer, ex.expected, strict=True)]
+    same = (
+        [bool(_is_zero(a - e, e)) for a, e in zip(answer, ex.expected, strict=True)]
+        if ex.kind == "expression vector"
+        else []  # one expression: no parts to agree or not
+    )
     return _generic(ex, compare, _agreeing_parts(ex, same))
 
 
