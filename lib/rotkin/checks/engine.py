@@ -397,9 +397,7 @@ def _own_figures(comp) -> int:
 def _summary(figures: list[int]) -> str:
     """ "3 figures", "1 figure", "3 to 5 figures" (in the catalog's words)."""
     lo, hi = min(figures), max(figures)
-    if lo == hi:
-        return say("figure" if lo == 1 else "figures", n=lo)
-    return say("figures range", lo=lo, hi=hi)
+    return _figures(lo) if lo == hi else say("figures range", lo=lo, hi=hi)
 
 
 def _compare(comps, agreement) -> str:

@@ -45,19 +45,19 @@ def notebook(number: str) -> str:
 # ----------------------------------------------------------------------------- wrapping
 
 
+def _is_wide(c: str) -> bool:
+    return unicodedata.east_asian_width(c) in "WF"
+
+
 def columns(text: str) -> int:
     """The width of ``text`` in a monospaced output: a wide (CJK) character takes two."""
-    return sum(2 if unicodedata.east_asian_width(c) in "WF" else 1 for c in text)
+    return sum(2 if _is_wide(c) else 1 for c in text)
 
 
 #: a Japanese line may break after these (and the closing marks that follow them)
 _BREAK_AFTER = set("、。")
 #: closing marks that stay with the 、 or 。 before them
 _CLOSING = set("）」』】〕〉》”’)]}")
-
-
-def _is_wide(c: str) -> bool:
-    return unicodedata.east_asian_width(c) in "WF"
 
 
 def _chunks(line: str) -> list[str]:
@@ -258,7 +258,6 @@ entries(
             "その結果をそのまま代入するとよい。",
         },
         "rounded rtol": {"en": "{rtol}", "ja": "相対誤差 {rtol} の精度"},
-        "rounded typed": {"en": "the {figures} you gave", "ja": "入力した有効数字 {figures}"},
         "close typed": {
             "en": "close: {which}{each} must be the answer rounded or cut off to the "
             "figures you gave ({figures}). Did you round a number on the way, or use a "

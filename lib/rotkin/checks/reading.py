@@ -57,14 +57,6 @@ class Numbers:
     values: np.ndarray
     typed: np.ndarray
 
-    @property
-    def figures(self) -> np.ndarray:
-        """The significant figures of each component as typed (``None``: computed; 0 for a
-        zero)."""
-        return np.array([figures_of(d) for d in self.typed.ravel()], dtype=object).reshape(
-            self.typed.shape
-        )
-
 
 def figures_of(typed: Decimal | None) -> int | None:
     """The significant figures of a typed decimal (``None`` stays ``None``, 0 for zero).
