@@ -101,6 +101,18 @@ def test_blitting_gives_the_frames_a_full_redraw_gives():
         assert np.abs(a - b).max() <= 8  # palette rounding at most
 
 
+def test_moving_artists_are_handed_back_as_they_came():
+    """animate blits the artists it is given and then restores their animated flag, so an
+    explorer that blits them itself (Explorer.film) keeps doing so."""
+    fig = Figure(figsize=(2, 2), dpi=40)
+    ax = fig.add_subplot()
+    (still,) = ax.plot([0], [0], "o")
+    (blitted,) = ax.plot([1], [0], "o")
+    blitted.set_animated(True)
+    animate(fig, lambda x: still.set_data([x], [0]), [0.0, 0.5], moving=[still, blitted])
+    assert (still.get_animated(), blitted.get_animated()) == (False, True)
+
+
 def test_moving_must_hold_artists():
     fig = Figure(figsize=(1, 1), dpi=20)
     with pytest.raises(TypeError, match="animate: moving must be a list of matplotlib artists"):

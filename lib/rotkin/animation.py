@@ -148,6 +148,7 @@ def animate(
             for a in moving
         ]
     canvas = _agg_canvas(fig)
+    was_animated = [artist.get_animated() for artist in artists]  # handed back as they were
     if artists:
         for artist in artists:
             artist.set_animated(True)  # left out of the full draw: the background alone
@@ -163,8 +164,8 @@ def animate(
         else:
             canvas.draw()
         pictures.append(np.asarray(canvas.buffer_rgba())[..., :3].copy())
-    for artist in artists:
-        artist.set_animated(False)
+    for artist, animated in zip(artists, was_animated, strict=True):
+        artist.set_animated(animated)
     if close:
         import matplotlib.pyplot as plt
 

@@ -227,8 +227,6 @@ class _SliderFigure:
             moving=self._moving,
             close=False,
         )
-        for artist in self._moving:  # animate hands them back to the full draw: take them back
-            artist.set_animated(True)
         self._background = None
         self.update(**{name: start})
         self._animation = movie
