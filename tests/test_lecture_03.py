@@ -200,4 +200,11 @@ def test_the_figures_refuse_bad_input_by_name():
         spinfigures.carried_round([0, 0, 1.0], [1.5, 0], 0.5)
     with pytest.raises((ValueError, TypeError), match="dt"):
         spinfigures.carried_round([0, 0, 1.0], [1.5, 0, 0.5], -1)
+    # the figures draw the turn about z: another direction would be drawn wrong, silently
+    with pytest.raises(ValueError, match="carried_round: Omega must point along z"):
+        spinfigures.carried_round([0, 1.0, 1.0], [1.5, 0, 0.5], 0.5)
+    with pytest.raises(ValueError, match="spin_from_above: Omega_turn must point along z"):
+        spinfigures.spin_from_above([0.1, 0, 0.087], [157.1, 0, 0], [0, 13.7, 0], range(7))
+    with pytest.raises(ValueError, match="spin_from_above: seconds must hold at least one"):
+        spinfigures.spin_from_above([0, 0, 0.087], [157.1, 0, 0], [0, 13.7, 0], [])
     plt.close("all")

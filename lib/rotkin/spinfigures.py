@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import labels_spin  # noqa: F401  (registers the figures' words)
-from ._inputs import one_vector, positive_number
+from ._inputs import one_vector, positive_number, refuse
 from .labels import say
 from .rotation import rotation_matrix
 
@@ -68,6 +68,14 @@ def three_frames():
     return fig
 
 
+def _along_z(func: str, name: str, value) -> np.ndarray:
+    """A 3-vector along z (the figures draw the turn about z only), or a refusal by name."""
+    vector = one_vector(func, name, value)
+    if vector[0] or vector[1]:
+        raise refuse(func, name, f"must point along z (the figure turns about z); got {value!r}")
+    return vector
+
+
 def carried_round(Omega, omega_rel, dt):
     """Ω, ω_rel before and after dt (turned exactly about Ω), ω = Ω + ω_rel, and the step
     Ω × ω_rel dt between the tips; Ω along +z (rad/s), dt in s.
@@ -80,7 +88,7 @@ def carried_round(Omega, omega_rel, dt):
     """
     import matplotlib.pyplot as plt
 
-    Omega = one_vector("carried_round", "Omega", Omega)
+    Omega = _along_z("carried_round", "Omega", Omega)
     omega_rel = one_vector("carried_round", "omega_rel", omega_rel)
     dt = positive_number("carried_round", "dt", dt)
     swung = rotation_matrix(Omega, np.linalg.norm(Omega) * dt) @ omega_rel
@@ -126,10 +134,12 @@ def spin_from_above(Omega_turn, shaft_spin, alpha_shaft, seconds):
     """
     import matplotlib.pyplot as plt
 
-    Omega_turn = one_vector("spin_from_above", "Omega_turn", Omega_turn)
+    Omega_turn = _along_z("spin_from_above", "Omega_turn", Omega_turn)
     shaft_spin = one_vector("spin_from_above", "shaft_spin", shaft_spin)
     alpha_shaft = one_vector("spin_from_above", "alpha_shaft", alpha_shaft)
     seconds = list(seconds)
+    if not seconds:
+        raise refuse("spin_from_above", "seconds", "must hold at least one time (s); got none")
     fig, ax = plt.subplots(figsize=(5.6, 3.5))
     for n, time in enumerate(seconds):
         spin_then = rotation_matrix([0, 0, 1], Omega_turn[2] * time) @ shaft_spin
