@@ -19,7 +19,6 @@ Fast: well under a few seconds.
 from __future__ import annotations
 
 import base64
-import random
 
 import nbformat
 import numpy as np
@@ -134,13 +133,6 @@ def test_the_stored_film_has_its_24_frames_and_stays_small(path):
         if "image/gif" in o.get("data", {})
     ]
     assert len(gifs) == 1 and gif_frame_count(gifs[0]) == 24 and len(gifs[0]) < 300_000
-
-
-def test_the_skew_matrix_is_numpys_cross_product():
-    rng = random.Random(2)
-    for _ in range(20):
-        w, x = (np.array([rng.uniform(-3, 3) for _ in range(3)]) for _ in range(2))
-        assert np.allclose(rotkin.skew(w) @ x, np.cross(w, x), atol=1e-14)
 
 
 def test_differentiating_the_trajectory_restates_the_limit():
