@@ -4,13 +4,16 @@ A :class:`Table` shows as a Markdown table in JupyterLab, RISE and the book (its
 ``_repr_markdown_``), and as aligned plain text where there is no renderer (its
 ``__repr__``, the ``text/plain`` twin that nbval compares). Numbers are formatted by one
 rule, ``digits`` significant figures, so a notebook states no number it did not compute.
-Formatting only: no numpy, sympy or matplotlib needed.
+Formatting only: nothing is drawn, and no matplotlib is needed. Bad input is refused like
+everywhere in rotkin, by rotkin._inputs, naming the argument.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 from numbers import Number
+
+from ._inputs import refuse
 
 __all__ = ["Table", "table"]
 
@@ -56,16 +59,19 @@ class Table:
 
     def __init__(self, header: Sequence[str], rows: Iterable[Sequence], *, digits=4, caption=""):
         if isinstance(header, str) or not all(isinstance(h, str) for h in header):
-            raise TypeError("Table: argument 'header' must be a sequence of str")
+            raise refuse("Table", "header", "must be a sequence of str", TypeError)
         if not isinstance(digits, int) or isinstance(digits, bool) or digits < 1:
-            raise ValueError(f"Table: argument 'digits' must be a positive int; got {digits!r}")
+            raise refuse("Table", "digits", f"must be a positive int; got {digits!r}")
+        if not isinstance(caption, str):
+            raise refuse("Table", "caption", f"must be a str; got {caption!r}", TypeError)
         self.header = list(header)
         self.rows = [[_cell(v, digits) for v in row] for row in rows]
         for n, row in enumerate(self.rows):
             if len(row) != len(self.header):
-                raise ValueError(
-                    f"Table: argument 'rows' has a row {n} of {len(row)} cells; "
-                    f"the header has {len(self.header)}"
+                raise refuse(
+                    "Table",
+                    "rows",
+                    f"has a row {n} of {len(row)} cells; the header has {len(self.header)}",
                 )
         self.caption = caption
 
